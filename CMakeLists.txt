@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+# C is required too: ITK's config loads HDF5 and Debian's VTK loads MPI, both need it.
+project(FragMesh VERSION 0.1.0
+  DESCRIPTION "Compact, honest triangle meshes of bone fragments from CT"
+  LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(FRAGMESH_STRICT "Treat warnings as errors on FragMesh targets" ON)
+set(FRAGMESH_SANITIZER "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(FRAGMESH_BUILD_IMAGING "Build the ITK imaging stage, the CLI and its tests" ON)
+option(FRAGMESH_BUILD_GUI "Build the Qt6 + VTK viewer" ON)
+option(FRAGMESH_BUILD_TESTS "Build the tests" ON)
+option(FRAGMESH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(FragMeshTargets)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Where the real CT data of ../shared/data lives; tests that need it skip when it is absent.
+set(FRAGMESH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the real CT test data")
+
+add_subdirectory(core)
+if(FRAGMESH_BUILD_IMAGING)
+  add_subdirectory(app)
+endif()
+if(FRAGMESH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

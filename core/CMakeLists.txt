@@ -1,0 +1,21 @@
+# Dependency direction (a violation is a link error, not a review comment):
+#   geometry   <- std, Eigen            (the data model every stage shares)
+#   tetratree  <- geometry, nanoflann
+#   patches    <- tetratree, OpenMesh
+#   sewing     <- patches
+#   mesh       <- sewing, OpenMesh
+#   imaging    <- geometry, ITK         (the only ITK user in core)
+#   pipeline   <- imaging + the engine
+# VTK and Qt never appear in core/.
+add_subdirectory(geometry)
+foreach(stage tetratree patches sewing mesh)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()
+if(FRAGMESH_BUILD_IMAGING)
+  add_subdirectory(imaging)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/CMakeLists.txt)
+    add_subdirectory(pipeline)
+  endif()
+endif()

@@ -1,0 +1,1 @@
+fragmesh_add_library(imaging SOURCES ImageIO.cpp LINKS fragmesh::geometry)
