@@ -1,14 +1,15 @@
 # Dependency direction (a violation is a link error, not a review comment):
 #   geometry   <- std, Eigen            (the data model every stage shares)
+#   phantom    <- geometry              (synthetic CT volumes, no ITK)
+#   mesh       <- geometry, OpenMesh    (mesh types, validators, export)
 #   tetratree  <- geometry, nanoflann
-#   patches    <- tetratree, OpenMesh
-#   sewing     <- patches
-#   mesh       <- sewing, OpenMesh
+#   patches    <- tetratree, mesh
+#   sewing     <- patches, mesh
 #   imaging    <- geometry, ITK         (the only ITK user in core)
 #   pipeline   <- imaging + the engine
 # VTK and Qt never appear in core/.
 add_subdirectory(geometry)
-foreach(stage tetratree patches sewing mesh)
+foreach(stage phantom mesh tetratree patches sewing)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()
