@@ -1,0 +1,41 @@
+#pragma once
+/// @file TriangleSoup.h
+/// The engine's mesh before it becomes an OpenMesh mesh: triangles as triples of vertex indices.
+/// The validators run on this form because OpenMesh refuses non-manifold input (add_face rejects
+/// complex edges), and a validator must be able to count exactly what it would refuse.
+#include "core/geometry/PointCloud.h"
+
+#include <array>
+#include <vector>
+
+namespace fm {
+
+/// Three vertex indices, counter-clockwise seen from outside.
+using Triangle = std::array<PointId, 3>;
+
+/// Triangles over a vertex array: a PointCloud (indices are PointIds) or any std::vector<Vec3>.
+/// `cone` and `step` are either empty or have one entry per triangle (-1 for "none").
+struct TriangleSoup {
+  std::vector<Triangle> triangles;
+  std::vector<int> cone;  ///< tetra-tree cone that produced the triangle
+  std::vector<int> step;  ///< sewing step that produced the triangle
+
+  std::size_t size() const { return triangles.size(); }
+
+  /// Appends one triangle with its provenance; keeps `cone` and `step` aligned when in use.
+  void add(const Triangle& t, int coneId = -1, int stepId = -1) {
+    triangles.push_back(t);
+    cone.push_back(coneId);
+    step.push_back(stepId);
+  }
+};
+
+/// The positions of a point cloud, for the functions that take plain vertex arrays.
+inline std::vector<Vec3> positionsOf(const PointCloud& cloud) {
+  std::vector<Vec3> out;
+  out.reserve(cloud.size());
+  for (const ContourPoint& p : cloud.points) out.push_back(p.position);
+  return out;
+}
+
+}  // namespace fm

@@ -1,0 +1,255 @@
+#include "core/mesh/Validate.h"
+
+#include "core/mesh/EdgeTable.h"
+#include "core/mesh/MeshConversion.h"
+#include "core/mesh/SelfIntersection.h"
+
+#include <algorithm>
+#include <numeric>
+#include <tuple>
+
+namespace fm {
+namespace {
+
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  std::size_t find(std::size_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(std::size_t a, std::size_t b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<std::size_t> parent_;
+};
+
+struct EdgeCounts {
+  std::size_t boundary = 0, nonManifold = 0, inconsistent = 0;
+};
+
+EdgeCounts countEdges(const EdgeTable& table) {
+  EdgeCounts c;
+  for (std::size_t g = 0; g < table.edgeCount(); ++g) {
+    const auto uses = table.edge(g);
+    if (uses.size() == 1) ++c.boundary;
+    if (uses.size() > 2) ++c.nonManifold;
+    if (uses.size() == 2 && uses[0].forward == uses[1].forward) ++c.inconsistent;
+  }
+  return c;
+}
+
+std::size_t componentsOf(std::size_t triangleCount, const EdgeTable& table) {
+  UnionFind uf(triangleCount);
+  for (std::size_t g = 0; g < table.edgeCount(); ++g) {
+    const auto uses = table.edge(g);
+    for (std::size_t k = 1; k < uses.size(); ++k) uf.unite(uses[0].triangle, uses[k].triangle);
+  }
+  std::size_t n = 0;
+  for (std::size_t t = 0; t < triangleCount; ++t) n += uf.find(t) == t;
+  return n;
+}
+
+std::size_t usedVertexCount(std::span<const Triangle> triangles) {
+  std::vector<PointId> ids;
+  ids.reserve(triangles.size() * 3);
+  for (const Triangle& t : triangles) ids.insert(ids.end(), t.begin(), t.end());
+  std::sort(ids.begin(), ids.end());
+  return static_cast<std::size_t>(std::unique(ids.begin(), ids.end()) - ids.begin());
+}
+
+long eulerOf(std::span<const Triangle> triangles, const EdgeTable& table) {
+  return static_cast<long>(usedVertexCount(triangles)) - static_cast<long>(table.edgeCount()) +
+         static_cast<long>(triangles.size());
+}
+
+Vec3 centroidOfUsed(std::span<const Vec3> positions, std::span<const Triangle> triangles) {
+  Vec3 sum = Vec3::Zero();
+  for (const Triangle& t : triangles) sum += positions[t[0]] + positions[t[1]] + positions[t[2]];
+  return triangles.empty() ? sum : Vec3(sum / (3.0 * static_cast<double>(triangles.size())));
+}
+
+}  // namespace
+
+std::size_t countBoundaryEdges(std::span<const Triangle> triangles) {
+  return countEdges(buildEdgeTable(triangles)).boundary;
+}
+
+std::size_t countNonManifoldEdges(std::span<const Triangle> triangles) {
+  return countEdges(buildEdgeTable(triangles)).nonManifold;
+}
+
+std::size_t countInconsistentEdges(std::span<const Triangle> triangles) {
+  return countEdges(buildEdgeTable(triangles)).inconsistent;
+}
+
+std::size_t countNonManifoldVertices(std::span<const Triangle> triangles) {
+  // Corner 3t + k is triangle t seen from its vertex t[k]; corners of one vertex are united when
+  // their triangles share an edge at that vertex, so each fan becomes one set.
+  struct Spoke {
+    PointId centre, other;
+    std::size_t corner;
+  };
+  std::vector<Spoke> spokes;
+  spokes.reserve(triangles.size() * 6);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const Triangle& tri = triangles[t];
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+    for (int k = 0; k < 3; ++k) {
+      spokes.push_back({tri[k], tri[(k + 1) % 3], 3 * t + k});
+      spokes.push_back({tri[k], tri[(k + 2) % 3], 3 * t + k});
+    }
+  }
+  std::sort(spokes.begin(), spokes.end(), [](const Spoke& a, const Spoke& b) {
+    return std::tie(a.centre, a.other, a.corner) < std::tie(b.centre, b.other, b.corner);
+  });
+  UnionFind uf(triangles.size() * 3);
+  for (std::size_t i = 1; i < spokes.size(); ++i) {
+    if (spokes[i].centre == spokes[i - 1].centre && spokes[i].other == spokes[i - 1].other) {
+      uf.unite(spokes[i].corner, spokes[i - 1].corner);
+    }
+  }
+  std::size_t count = 0;
+  for (std::size_t begin = 0; begin < spokes.size();) {
+    std::size_t end = begin;
+    while (end < spokes.size() && spokes[end].centre == spokes[begin].centre) ++end;
+    const std::size_t root = uf.find(spokes[begin].corner);
+    bool oneFan = true;
+    for (std::size_t i = begin; i < end && oneFan; ++i) oneFan = uf.find(spokes[i].corner) == root;
+    count += !oneFan;
+    begin = end;
+  }
+  return count;
+}
+
+std::size_t countDegenerateTriangles(std::span<const Vec3> positions,
+                                     std::span<const Triangle> triangles) {
+  return static_cast<std::size_t>(
+      std::count_if(triangles.begin(), triangles.end(),
+                    [&](const Triangle& t) { return isDegenerate(positions, t); }));
+}
+
+std::size_t countDuplicateTriangles(std::span<const Triangle> triangles) {
+  std::vector<Triangle> sorted(triangles.begin(), triangles.end());
+  for (Triangle& t : sorted) std::sort(t.begin(), t.end());
+  std::sort(sorted.begin(), sorted.end());
+  return sorted.size() -
+         static_cast<std::size_t>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+}
+
+std::size_t countComponents(std::span<const Triangle> triangles) {
+  return componentsOf(triangles.size(), buildEdgeTable(triangles));
+}
+
+long eulerCharacteristic(std::span<const Triangle> triangles) {
+  return eulerOf(triangles, buildEdgeTable(triangles));
+}
+
+double signedVolume(std::span<const Vec3> positions, std::span<const Triangle> triangles) {
+  // Tetrahedra from a point near the surface instead of the origin: CT coordinates are far from
+  // the origin, and the cancelling terms would otherwise lose digits.
+  const Vec3 o = centroidOfUsed(positions, triangles);
+  long double sum = 0;
+  for (const Triangle& t : triangles) {
+    const Vec3 a = positions[t[0]] - o, b = positions[t[1]] - o, c = positions[t[2]] - o;
+    sum += static_cast<long double>(a.dot(b.cross(c)));
+  }
+  return static_cast<double>(sum / 6);
+}
+
+double surfaceArea(std::span<const Vec3> positions, std::span<const Triangle> triangles) {
+  long double sum = 0;
+  for (const Triangle& t : triangles) {
+    const Vec3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]];
+    sum += static_cast<long double>((b - a).cross(c - a).norm());
+  }
+  return static_cast<double>(sum / 2);
+}
+
+std::size_t countSelfIntersections(std::span<const Vec3> positions,
+                                   std::span<const Triangle> triangles) {
+  return selfIntersectingPairs(positions, triangles).size();
+}
+
+std::size_t countVerticesOffContours(const PointCloud& cloud, std::span<const Triangle> triangles) {
+  std::vector<PointId> bad;
+  for (const Triangle& t : triangles) {
+    for (PointId id : t) {
+      if (id >= cloud.size()) bad.push_back(id);
+    }
+  }
+  std::sort(bad.begin(), bad.end());
+  return static_cast<std::size_t>(std::unique(bad.begin(), bad.end()) - bad.begin());
+}
+
+std::size_t countVerticesOffContours(const PointCloud& cloud, const TriMesh& mesh) {
+  if (!hasMeshProperty<OpenMesh::VertexHandle, PointId>(mesh, prop::kPointId)) {
+    return mesh.n_vertices();
+  }
+  auto ids = viewProperty<OpenMesh::VertexHandle, PointId>(mesh, prop::kPointId);
+  std::size_t count = 0;
+  for (auto v : mesh.vertices()) {
+    const PointId id = ids[v];
+    count += id >= cloud.size() || toVec3(mesh.point(v)) != cloud[id].position;
+  }
+  return count;
+}
+
+MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
+                    const ValidateOptions& options) {
+  MeshReport r;
+  r.triangles = soup.triangles.size();
+  r.vertices = usedVertexCount(soup.triangles);
+  // Triangles naming a missing vertex have no geometry; topology is still counted on all.
+  std::vector<Triangle> inRange;
+  inRange.reserve(soup.triangles.size());
+  std::vector<PointId> badIds;
+  for (const Triangle& t : soup.triangles) {
+    bool ok = true;
+    for (PointId id : t) {
+      if (id >= positions.size()) {
+        ok = false;
+        badIds.push_back(id);
+      }
+    }
+    if (ok) inRange.push_back(t);
+  }
+  std::sort(badIds.begin(), badIds.end());
+  r.verticesOffContours =
+      static_cast<std::size_t>(std::unique(badIds.begin(), badIds.end()) - badIds.begin());
+
+  const EdgeTable table = buildEdgeTable(soup.triangles);
+  const EdgeCounts edges = countEdges(table);
+  r.boundaryEdges = edges.boundary;
+  r.nonManifoldEdges = edges.nonManifold;
+  r.inconsistentEdges = edges.inconsistent;
+  r.nonManifoldVertices = countNonManifoldVertices(soup.triangles);
+  r.duplicates = countDuplicateTriangles(soup.triangles);
+  r.components = componentsOf(soup.triangles.size(), table);
+  r.euler = eulerOf(soup.triangles, table);
+  r.degenerate = countDegenerateTriangles(positions, inRange);
+  r.volumeMm3 = signedVolume(positions, inRange);
+  r.areaMm2 = surfaceArea(positions, inRange);
+  if (options.selfIntersections) {
+    r.selfIntersections = countSelfIntersections(positions, inRange);
+    r.selfIntersectionsChecked = true;
+  }
+  r.closed = r.triangles > 0 && r.boundaryEdges == 0;
+  r.manifold = r.nonManifoldEdges == 0 && r.nonManifoldVertices == 0;
+  r.outward = r.closed && r.manifold && r.inconsistentEdges == 0 && r.volumeMm3 > 0;
+  return r;
+}
+
+MeshReport validate(const PointCloud& cloud, const TriangleSoup& soup,
+                    const ValidateOptions& options) {
+  return validate(positionsOf(cloud), soup, options);
+}
+
+MeshReport validate(const PointCloud& cloud, const TriMesh& mesh, const ValidateOptions& options) {
+  const MeshArrays arrays = fromOpenMesh(mesh);
+  MeshReport r = validate(arrays.positions, arrays.soup, options);
+  r.verticesOffContours = countVerticesOffContours(cloud, mesh);
+  return r;
+}
+
+}  // namespace fm

@@ -1,0 +1,119 @@
+#pragma once
+/// @file Validate.h
+/// Exact validators of a triangle surface: what every test and every report uses to say whether
+/// a fragment mesh is closed, manifold, oriented, free of self-intersections and made of contour
+/// points only. Counts are exact (integer topology, exact predicates); volume and area are sums
+/// in long double.
+///
+/// Surfaces are given as a TriangleSoup over a vertex array (`positions`, mm): a PointCloud's
+/// points, or any std::vector<Vec3>. Preconditions of every function: each triangle index is
+/// < positions.size() (validate() checks this first and reports out-of-range ids instead).
+#include "core/mesh/MeshTypes.h"
+#include "core/mesh/TriangleSoup.h"
+
+#include <cstddef>
+#include <span>
+
+namespace fm {
+
+/// Edges used by exactly one triangle (an open mesh has them along its holes).
+std::size_t countBoundaryEdges(std::span<const Triangle> triangles);
+
+/// Edges used by three or more triangles.
+std::size_t countNonManifoldEdges(std::span<const Triangle> triangles);
+
+/// Vertices whose incident triangles do not form a single fan (a disk, or a half-disk on the
+/// boundary): the triangles around the vertex fall into more than one group connected through
+/// edges incident to the vertex, as at the apex of a bow-tie. A vertex on a non-manifold edge
+/// is not counted for that edge alone (the edge is counted by countNonManifoldEdges()).
+std::size_t countNonManifoldVertices(std::span<const Triangle> triangles);
+
+/// Edges used by exactly two triangles that traverse it in the same direction: the two
+/// triangles disagree on which side is outside.
+std::size_t countInconsistentEdges(std::span<const Triangle> triangles);
+
+/// Triangles that repeat an index or whose corners are exactly collinear (zero area).
+std::size_t countDegenerateTriangles(std::span<const Vec3> positions,
+                                     std::span<const Triangle> triangles);
+
+/// Triangles with the same three indices as an earlier triangle, in either orientation (the
+/// first copy is not counted, so two identical triangles count 1).
+std::size_t countDuplicateTriangles(std::span<const Triangle> triangles);
+
+/// Connected components of triangles, two triangles being connected when they share an edge.
+/// Touching at a vertex only does not connect.
+std::size_t countComponents(std::span<const Triangle> triangles);
+
+/// V - E + F over the used vertices, the distinct undirected edges and the triangles (2 for a
+/// closed surface of genus 0).
+long eulerCharacteristic(std::span<const Triangle> triangles);
+
+/// Enclosed volume by the divergence theorem (mm^3): sum over triangles of the signed volume of
+/// the tetrahedron (centroid of the vertices, a, b, c). Positive when a closed, consistently
+/// oriented surface has outward normals; meaningful for closed surfaces only.
+double signedVolume(std::span<const Vec3> positions, std::span<const Triangle> triangles);
+
+/// Total triangle area (mm^2).
+double surfaceArea(std::span<const Vec3> positions, std::span<const Triangle> triangles);
+
+/// Pairs of triangles that intersect beyond the vertex or edge they share (see
+/// core/mesh/SelfIntersection.h for the exact definition and what is skipped).
+std::size_t countSelfIntersections(std::span<const Vec3> positions,
+                                   std::span<const Triangle> triangles);
+
+/// Used indices that name no point of @p cloud (index >= cloud.size()). For a soup every other
+/// vertex is a contour point by construction.
+std::size_t countVerticesOffContours(const PointCloud& cloud, std::span<const Triangle> triangles);
+
+/// Vertices of @p mesh that are not exactly a contour point of @p cloud: no "fm:point_id"
+/// property, an id out of range, or a position that differs from the point's in any bit.
+std::size_t countVerticesOffContours(const PointCloud& cloud, const TriMesh& mesh);
+
+struct ValidateOptions {
+  bool selfIntersections = true;  ///< run the (slowest) self-intersection test
+};
+
+/// Everything the validators say about one surface.
+struct MeshReport {
+  bool closed = false;    ///< has triangles and no boundary edge
+  bool manifold = false;  ///< no non-manifold edge or vertex
+  bool outward = false;   ///< closed, manifold, consistently oriented and volumeMm3 > 0
+  std::size_t boundaryEdges = 0;
+  std::size_t nonManifoldEdges = 0;
+  std::size_t nonManifoldVertices = 0;
+  std::size_t inconsistentEdges = 0;
+  std::size_t degenerate = 0;
+  std::size_t duplicates = 0;
+  std::size_t selfIntersections = 0;  ///< 0 when not computed (see selfIntersectionsChecked)
+  bool selfIntersectionsChecked = false;
+  std::size_t components = 0;
+  long euler = 0;
+  double volumeMm3 = 0;  ///< signed; positive for an outward closed mesh
+  double areaMm2 = 0;
+  std::size_t verticesOffContours = 0;
+  std::size_t vertices = 0;  ///< distinct vertices used by the triangles
+  std::size_t triangles = 0;
+
+  /// Closed, manifold, outward, and without degenerate, duplicate or intersecting triangles or
+  /// vertices off contours: the promise FragMesh makes for every fragment mesh.
+  bool valid() const {
+    return closed && manifold && outward && degenerate == 0 && duplicates == 0 &&
+           selfIntersections == 0 && verticesOffContours == 0;
+  }
+};
+
+/// Validates a soup over a plain vertex array; verticesOffContours counts indices out of range
+/// (those triangles are left out of the geometric measures).
+MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
+                    const ValidateOptions& options = {});
+
+/// Validates the engine's soup over the points of @p cloud.
+MeshReport validate(const PointCloud& cloud, const TriangleSoup& soup,
+                    const ValidateOptions& options = {});
+
+/// Validates an OpenMesh mesh built by toOpenMesh() (and perhaps changed since): geometry from
+/// the mesh's own positions, vertices off contours checked against @p cloud.
+MeshReport validate(const PointCloud& cloud, const TriMesh& mesh,
+                    const ValidateOptions& options = {});
+
+}  // namespace fm
