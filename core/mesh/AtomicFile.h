@@ -1,0 +1,36 @@
+#pragma once
+/// @file AtomicFile.h
+/// Replace a file all at once or not at all: a crash, a full disk or a refused rename never
+/// leaves a half-written mesh under the name the user asked for, nor a stray temporary file.
+#include <sys/types.h>
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string_view>
+#include <vector>
+
+namespace fm {
+
+struct AtomicWriteOptions {
+  /// Files that must never be replaced (the study's inputs). Compared as canonical paths (and as
+  /// the same file when both exist), so "./a/../ct.nii" and hard links are recognised too.
+  std::vector<std::filesystem::path> protectedPaths;
+  /// The low-level write, with ::write's contract. Tests replace it to simulate a full disk.
+  std::function<ssize_t(int fd, const void* data, std::size_t size)> write;
+};
+
+/// Writes @p bytes to @p target: into a new temporary file in the target's folder, flushed with
+/// fsync, then renamed over @p target (atomic on POSIX file systems); the folder is synced after.
+/// @throws InputError when @p target is one of options.protectedPaths.
+/// @throws IoError naming @p target and the cause (folder missing or unwritable, disk full,
+///   target is a folder, ...). The temporary file is removed and an existing @p target is left
+///   as it was.
+void writeFileAtomically(const std::filesystem::path& target, std::string_view bytes,
+                         const AtomicWriteOptions& options = {});
+
+/// @throws InputError when @p target names the same file as one of @p protectedPaths.
+void refuseProtectedTarget(const std::filesystem::path& target,
+                           const std::vector<std::filesystem::path>& protectedPaths);
+
+}  // namespace fm
