@@ -19,7 +19,7 @@ fragmesh_add_test(test_geometry
   SOURCES geometry/InclusionTestTest.cpp geometry/SimplifyTest.cpp geometry/PointCloudTest.cpp
   LINKS fragmesh::geometry LABELS unit)
 
-foreach(dir tetratree patches sewing mesh imaging pipeline cli ui)
+foreach(dir phantom tetratree patches sewing mesh imaging pipeline cli ui)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
