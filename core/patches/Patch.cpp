@@ -1,0 +1,226 @@
+#include "core/patches/Patch.h"
+
+#include "core/patches/Branching.h"
+#include "core/patches/OneToOne.h"
+#include "core/patches/Pairing.h"
+#include "core/patches/Polylines.h"
+
+#include <Eigen/Geometry>  // cross
+#include <Eigen/LU>        // determinant
+#include <algorithm>
+#include <set>
+#include <unordered_set>
+
+namespace fm {
+namespace {
+
+/// One polyline of the cluster and what happened to it.
+struct LineRecord {
+  Polyline line;
+  bool isolated = false;
+  bool hasSliceBelow = false, hasSliceAbove = false;
+  bool sewnBelow = false, sewnAbove = false;
+};
+
+/// The cluster's polylines of one slice; `eligible` are the ones sewn (not isolated).
+struct SliceRecord {
+  int slice = 0;
+  std::vector<LineRecord> lines;
+  std::vector<std::size_t> eligible;
+};
+
+bool isTiny(const Polyline& line, const PatchOptions& options) {
+  return !line.closed &&
+         line.points.size() <= static_cast<std::size_t>(options.isolatedRunMaxPoints);
+}
+
+std::vector<SliceRecord> classify(std::vector<SlicePolylines> slices, const PatchOptions& options) {
+  std::vector<SliceRecord> records(slices.size());
+  for (std::size_t s = 0; s < slices.size(); ++s) {
+    const bool below = s > 0 && slices[s - 1].slice + 1 == slices[s].slice;
+    const bool above = s + 1 < slices.size() && slices[s + 1].slice == slices[s].slice + 1;
+    const bool hasLong = std::any_of(slices[s].polylines.begin(), slices[s].polylines.end(),
+                                     [&](const Polyline& l) { return !isTiny(l, options); });
+    records[s].slice = slices[s].slice;
+    for (Polyline& line : slices[s].polylines) {
+      LineRecord record;
+      record.isolated = isTiny(line, options) && (hasLong || !(below || above));
+      record.hasSliceBelow = below;
+      record.hasSliceAbove = above;
+      record.line = std::move(line);
+      if (!record.isolated) records[s].eligible.push_back(records[s].lines.size());
+      records[s].lines.push_back(std::move(record));
+    }
+  }
+  return records;
+}
+
+void countCase(std::size_t nLower, std::size_t nUpper, PatchStats& stats) {
+  ++stats.slicePairs;
+  const auto [lo, hi] = std::minmax(nLower, nUpper);
+  if (lo == 1 && hi == 1) {
+    ++stats.oneToOne;
+  } else if (lo == 1 && hi == 2) {
+    ++stats.oneToTwo;
+  } else if (lo == 2 && hi == 2) {
+    ++stats.twoToTwo;
+  } else {
+    ++stats.nToM;
+  }
+}
+
+/// Pairs and sews the eligible polylines of slices `lower` and `lower + 1`.
+void sewSlicePair(const PointCloud& cloud, SliceRecord& lower, SliceRecord& upper,
+                  const PatchOptions& options, std::vector<Triangle>& out, PatchStats& stats) {
+  if (lower.eligible.empty() || upper.eligible.empty()) return;
+  countCase(lower.eligible.size(), upper.eligible.size(), stats);
+  std::vector<Polyline> lowerLines, upperLines;
+  for (std::size_t e : lower.eligible) lowerLines.push_back(lower.lines[e].line);
+  for (std::size_t e : upper.eligible) upperLines.push_back(upper.lines[e].line);
+  const Pairing pairing = pairPolylines(cloud, lowerLines, upperLines, options);
+
+  for (const Star& star : pairing.stars) {
+    const std::vector<Polyline>& centreLines = star.centreIsLower ? lowerLines : upperLines;
+    const std::vector<Polyline>& leafLines = star.centreIsLower ? upperLines : lowerLines;
+    SliceRecord& centreSlice = star.centreIsLower ? lower : upper;
+    SliceRecord& leafSlice = star.centreIsLower ? upper : lower;
+    const Polyline& centre = centreLines[star.centre];
+    bool closed = centre.closed;
+    std::vector<const Polyline*> leaves;
+    for (std::size_t l : star.leaves) {
+      leaves.push_back(&leafLines[l]);
+      closed = closed || leafLines[l].closed;
+      LineRecord& leaf = leafSlice.lines[leafSlice.eligible[l]];
+      (star.centreIsLower ? leaf.sewnBelow : leaf.sewnAbove) = true;
+    }
+    LineRecord& centreRecord = centreSlice.lines[centreSlice.eligible[star.centre]];
+    (star.centreIsLower ? centreRecord.sewnAbove : centreRecord.sewnBelow) = true;
+
+    std::vector<Triangle> strip;
+    if (leaves.size() == 1) {
+      const Polyline& a = star.centreIsLower ? centre : *leaves[0];
+      const Polyline& b = star.centreIsLower ? *leaves[0] : centre;
+      strip = sewOneToOne(cloud, a, b, options);
+      ++stats.oneToOneStrips;
+    } else {
+      strip = sewOneToMany(cloud, centre, star.centreIsLower, leaves, options);
+      ++stats.oneToManyStars;
+    }
+    if (closed) ++stats.closedLoopStrips;
+    out.insert(out.end(), strip.begin(), strip.end());
+  }
+}
+
+/// Drops triangles that repeat a vertex, have zero area or repeat another (none are expected:
+/// this is the guarantee, not the mechanism) and flips all for a mirrored grid frame.
+std::vector<Triangle> finalizeTriangles(const PointCloud& cloud, std::vector<Triangle> raw,
+                                        PatchStats& stats) {
+  const GridFrame& f = cloud.frame;
+  const bool mirrored = (f.direction * f.spacing.asDiagonal()).determinant() < 0.0;
+  std::set<Triangle> seen;
+  std::vector<Triangle> result;
+  result.reserve(raw.size());
+  for (Triangle t : raw) {
+    Triangle key = t;
+    std::sort(key.begin(), key.end());
+    const Vec3 n = (cloud[t[1]].position - cloud[t[0]].position)
+                       .cross(cloud[t[2]].position - cloud[t[0]].position);
+    if (key[0] == key[1] || key[1] == key[2] || n.squaredNorm() == 0.0 ||
+        !seen.insert(key).second) {
+      ++stats.degenerateDropped;
+      continue;
+    }
+    if (mirrored) std::swap(t[1], t[2]);
+    result.push_back(t);
+  }
+  return result;
+}
+
+UnsewnReason reasonFor(const LineRecord& record) {
+  if (record.isolated) return UnsewnReason::IsolatedRun;
+  if (!record.hasSliceBelow && !record.hasSliceAbove) return UnsewnReason::SingleSlice;
+  if (!record.sewnBelow && !record.sewnAbove) return UnsewnReason::BranchEnd;
+  return UnsewnReason::BeyondFinish;
+}
+
+void recordLeftovers(const std::vector<SliceRecord>& slices, Patch& patch, PatchStats& stats) {
+  std::unordered_set<PointId> used;
+  for (const Triangle& t : patch.triangles) used.insert(t.begin(), t.end());
+  for (const SliceRecord& slice : slices) {
+    for (const LineRecord& r : slice.lines) {
+      if (r.isolated) {
+        patch.isolatedRuns.push_back(r.line.points);
+        ++stats.isolatedRuns;
+        stats.isolatedPoints += r.line.points.size();
+      } else {
+        for (const auto& [open, toward] : {std::pair{r.hasSliceBelow && !r.sewnBelow, -1},
+                                           std::pair{r.hasSliceAbove && !r.sewnAbove, +1}}) {
+          if (!open) continue;
+          patch.branchEnds.push_back(
+              BranchEnd{slice.slice, slice.slice + toward, r.line.closed, r.line.points});
+          ++stats.branchEnds;
+        }
+      }
+      const UnsewnReason reason = reasonFor(r);
+      for (PointId p : r.line.points) {
+        if (used.contains(p)) continue;
+        patch.unsewn.push_back(UnsewnPoint{p, reason});
+        if (reason == UnsewnReason::SingleSlice) ++stats.singleSlicePoints;
+        if (reason == UnsewnReason::BeyondFinish) ++stats.beyondFinishPoints;
+      }
+    }
+  }
+  std::sort(patch.unsewn.begin(), patch.unsewn.end(),
+            [](const UnsewnPoint& a, const UnsewnPoint& b) { return a.id < b.id; });
+}
+
+}  // namespace
+
+Patch buildPatch(const PointCloud& cloud, std::span<const PointId> cluster,
+                 const PatchOptions& options, PatchStats* stats) {
+  validate(options);
+  PatchStats local;
+  std::vector<SliceRecord> slices = classify(extractPolylines(cloud, cluster), options);
+
+  std::vector<Triangle> raw;
+  for (std::size_t s = 0; s + 1 < slices.size(); ++s) {
+    if (slices[s + 1].slice != slices[s].slice + 1) continue;
+    sewSlicePair(cloud, slices[s], slices[s + 1], options, raw, local);
+  }
+  Patch patch;
+  patch.triangles = finalizeTriangles(cloud, std::move(raw), local);
+  recordLeftovers(slices, patch, local);
+
+  std::vector<PointId> points;
+  for (const SliceRecord& slice : slices) {
+    for (const LineRecord& r : slice.lines) {
+      points.insert(points.end(), r.line.points.begin(), r.line.points.end());
+    }
+  }
+  const TriangleSetReport report = checkTriangles(cloud, patch.triangles, points);
+  local.points = points.size();
+  local.triangles = report.triangles;
+  local.uncoveredPoints = report.uncoveredPoints;
+  local.nonManifoldEdges = report.nonManifoldEdges;
+  local.misorientedEdges = report.misorientedEdges;
+  local.boundaryEdges = report.boundaryEdges;
+  local.minAngles = report.minAngles;
+  if (stats) *stats = local;
+  return patch;
+}
+
+const char* toString(UnsewnReason reason) {
+  switch (reason) {
+    case UnsewnReason::SingleSlice:
+      return "single slice";
+    case UnsewnReason::BranchEnd:
+      return "branch end";
+    case UnsewnReason::IsolatedRun:
+      return "isolated run";
+    case UnsewnReason::BeyondFinish:
+      return "beyond finish distance";
+  }
+  return "unknown";
+}
+
+}  // namespace fm
