@@ -3,6 +3,7 @@
 #include "core/geometry/Error.h"
 #include "core/mesh/TriangleTree.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <random>

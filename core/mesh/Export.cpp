@@ -3,6 +3,7 @@
 #include "core/geometry/Error.h"
 #include "core/mesh/MeshConversion.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <bit>
 #include <cctype>

@@ -2,6 +2,7 @@
 
 #include "core/mesh/Predicates.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
 

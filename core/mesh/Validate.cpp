@@ -4,6 +4,7 @@
 #include "core/mesh/MeshConversion.h"
 #include "core/mesh/SelfIntersection.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <numeric>
 #include <tuple>
