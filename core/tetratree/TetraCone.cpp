@@ -2,6 +2,8 @@
 
 #include "core/tetratree/ExactSign.h"
 
+#include <Eigen/Geometry>
+
 #include <cassert>
 #include <cmath>
 #include <cstdint>

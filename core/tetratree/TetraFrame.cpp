@@ -1,6 +1,7 @@
 #include "core/tetratree/TetraFrame.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/QR>
 
 #include <cmath>
