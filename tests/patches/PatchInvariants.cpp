@@ -3,10 +3,29 @@
 #include "core/patches/TriangleSetCheck.h"
 
 #include <Eigen/Geometry>  // cross
+#include <Eigen/LU>        // determinant
 #include <algorithm>
 #include <set>
 
 namespace fm::test {
+namespace {
+
+/// The triangle's in-slice edge is a contour edge, run along the contour when it lies on the
+/// lower slice and against it on the upper one (reversed for a mirrored grid frame): the
+/// orientation rule of Strip.h, which makes normals point out of the bone.
+bool followsContours(const PointCloud& cloud, const Triangle& t, int lowerSlice) {
+  const GridFrame& f = cloud.frame;
+  const bool mirrored = (f.direction * f.spacing.asDiagonal()).determinant() < 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const PointId p = t[k], q = t[(k + 1) % 3];
+    if (cloud[p].slice != cloud[q].slice) continue;
+    const bool lower = cloud[p].slice == lowerSlice;
+    return (lower != mirrored) ? cloud[p].next == q : cloud[q].next == p;
+  }
+  return false;
+}
+
+}  // namespace
 
 ::testing::AssertionResult isSoundPatch(const PointCloud& cloud, const Patch& patch,
                                         std::span<const PointId> cluster) {
@@ -28,6 +47,10 @@ namespace fm::test {
     }
     if (hi != lo + 1) {
       return ::testing::AssertionFailure() << "triangle spans slices " << lo << ".." << hi;
+    }
+    if (!followsContours(cloud, t, lo)) {
+      return ::testing::AssertionFailure() << "triangle (" << t[0] << ", " << t[1] << ", " << t[2]
+                                           << ") is not a contour edge oriented outward";
     }
   }
   std::set<PointId> unsewn;

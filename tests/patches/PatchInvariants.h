@@ -10,8 +10,9 @@
 namespace fm::test {
 
 /// Manifold (no edge in > 2 triangles), consistently oriented, no duplicate or degenerate
-/// triangle, each triangle on two consecutive slices with vertices from the cluster, and every
-/// cluster point either in a triangle or listed once as unsewn (never both).
+/// triangle, each triangle on two consecutive slices with vertices from the cluster and its
+/// in-slice edge a contour edge oriented outward, and every cluster point either in a triangle or
+/// listed once as unsewn (never both).
 ::testing::AssertionResult isSoundPatch(const PointCloud& cloud, const Patch& patch,
                                         std::span<const PointId> cluster);
 
