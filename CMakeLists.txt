@@ -22,7 +22,17 @@ option(FRAGMESH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FragMeshTargets)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# One Eigen in every binary. ITK 5.2 on Debian bundles Eigen 3.3.9 under its own include folder
+# (namespace not mangled) and its headers include it; a translation unit that also includes the
+# system's Eigen 3.4 does not compile, and two versions in one binary break the ODR. ITK documents
+# reusing its internal copy; FragMesh does so, and names it Eigen3::Eigen for every target.
+find_path(FRAGMESH_EIGEN_INCLUDE_DIR Eigen/Core PATHS /usr/include/ITK-5.2/itkeigen NO_DEFAULT_PATH)
+if(NOT FRAGMESH_EIGEN_INCLUDE_DIR)
+  message(FATAL_ERROR "ITK's bundled Eigen (/usr/include/ITK-5.2/itkeigen) not found: "
+    "run scripts/install-deps.sh (package libinsighttoolkit5-dev)")
+endif()
+add_library(Eigen3::Eigen INTERFACE IMPORTED)
+target_include_directories(Eigen3::Eigen SYSTEM INTERFACE ${FRAGMESH_EIGEN_INCLUDE_DIR})
 find_package(OpenMesh REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -7,7 +7,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git
   # imaging, meshing, GUI
-  libinsighttoolkit5-dev libvtk9-dev libopenmesh-dev libeigen3-dev
+  libinsighttoolkit5-dev libvtk9-dev libopenmesh-dev
   qt6-base-dev libqt6opengl6-dev libgl1-mesa-dri
   # small libraries
   nlohmann-json3-dev libcli11-dev libnanoflann-dev

@@ -1,3 +1,3 @@
 fragmesh_add_library(geometry
-  SOURCES InclusionTest.cpp PointCloud.cpp Simplify.cpp
+  SOURCES AtomicFile.cpp InclusionTest.cpp PointCloud.cpp Simplify.cpp
   LINKS Eigen3::Eigen)

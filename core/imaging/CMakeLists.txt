@@ -1,1 +1,11 @@
-fragmesh_add_library(imaging SOURCES ImageIO.cpp LINKS fragmesh::geometry)
+# The only ITK user in core. Split over several files: one ITK-heavy translation unit takes
+# ~30 s to compile, and -j2 should stay busy.
+find_package(ITK REQUIRED COMPONENTS
+  ITKCommon ITKIOImageBase ITKIOGDCM ITKIONIFTI ITKIONRRD ITKIOMeta
+  ITKThresholding ITKLabelMap ITKConnectedComponents ITKDistanceMap ITKWatersheds
+  ITKMathematicalMorphology ITKPath ITKImageGrid ITKImageIntensity)
+fragmesh_add_library(imaging
+  SOURCES ContourExtraction.cpp DicomSeriesReader.cpp FragmentSeparation.cpp GridConversion.cpp
+          ImageIO.cpp ImageWrite.cpp MemoryGuard.cpp Segmentation.cpp
+  LINKS fragmesh::geometry ${ITK_LIBRARIES})
+target_include_directories(fragmesh_imaging SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})

@@ -1,0 +1,175 @@
+#include "core/imaging/ContourExtraction.h"
+
+#include "core/geometry/InclusionTest.h"
+#include "core/geometry/Simplify.h"
+
+#include <itkConnectedComponentImageFilter.h>
+#include <itkContourExtractor2DImageFilter.h>
+#include <itkRelabelComponentImageFilter.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+namespace fm {
+namespace {
+
+using Slice = itk::Image<std::uint8_t, 2>;
+
+struct Box {
+  std::array<long, 3> lo{LONG_MAX, LONG_MAX, LONG_MAX}, hi{-1, -1, -1};
+  std::int64_t voxels = 0;
+  void add(long i, long j, long k) {
+    const long idx[3] = {i, j, k};
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], idx[d]), hi[d] = std::max(hi[d], idx[d]);
+    ++voxels;
+  }
+};
+
+/// The mask of one label inside its bounding box, padded by one empty voxel in i and j so every
+/// marching-squares contour closes.
+struct LabelCrop {
+  MaskImage::Pointer mask;
+  std::array<long, 3> offset;  ///< global index of the crop's voxel (0, 0, 0)
+};
+
+LabelCrop cropLabel(const LabelImage& labels, int label, const Box& box) {
+  const auto full = labels.GetLargestPossibleRegion().GetSize();
+  LabelCrop crop;
+  crop.offset = {box.lo[0] - 1, box.lo[1] - 1, box.lo[2]};
+  MaskImage::SizeType size;
+  size[0] = box.hi[0] - box.lo[0] + 3;
+  size[1] = box.hi[1] - box.lo[1] + 3;
+  size[2] = box.hi[2] - box.lo[2] + 1;
+  crop.mask = MaskImage::New();
+  crop.mask->SetRegions(size);
+  crop.mask->Allocate(true);
+  const std::uint16_t* src = labels.GetBufferPointer();
+  std::uint8_t* dst = crop.mask->GetBufferPointer();
+  for (long k = box.lo[2]; k <= box.hi[2]; ++k)
+    for (long j = box.lo[1]; j <= box.hi[1]; ++j)
+      for (long i = box.lo[0]; i <= box.hi[0]; ++i)
+        if (src[(k * full[1] + j) * full[0] + i] == label)
+          dst[((k - crop.offset[2]) * size[1] + (j - crop.offset[1])) * size[0] + (i - crop.offset[0])] = 1;
+  return crop;
+}
+
+/// The contours of one slice of a 0/1 image, in the slice's own continuous index.
+std::vector<std::vector<Vec2>> marchingSquares(const Slice& slice) {
+  auto extractor = itk::ContourExtractor2DImageFilter<Slice>::New();
+  extractor->SetInput(&slice);
+  extractor->SetContourValue(0.5);
+  // Diagonal neighbours are one region, as in the fully connected 3D components.
+  extractor->VertexConnectHighPixelsOn();
+  extractor->Update();
+  std::vector<std::vector<Vec2>> out;
+  for (unsigned o = 0; o < extractor->GetNumberOfIndexedOutputs(); ++o) {
+    const auto* path = extractor->GetOutput(o);
+    const auto* vertices = path->GetVertexList();
+    std::vector<Vec2> loop;
+    loop.reserve(vertices->Size());
+    for (unsigned v = 0; v < vertices->Size(); ++v) {
+      const auto& c = vertices->ElementAt(v);
+      loop.emplace_back(c[0], c[1]);
+    }
+    if (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();  // closed: first repeated
+    if (loop.size() >= 3) out.push_back(std::move(loop));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Contour> keepOuterContours(std::vector<Contour> slice, std::vector<Contour>* inner) {
+  // Larger loops first: a loop can only lie inside a larger one.
+  std::vector<std::pair<double, std::size_t>> order;
+  for (std::size_t c = 0; c < slice.size(); ++c) order.emplace_back(-std::abs(signedArea(slice[c].grid)), c);
+  std::sort(order.begin(), order.end());
+  std::vector<Contour> kept;
+  for (const auto& [negArea, c] : order) {
+    bool nested = false;
+    for (const Contour& outer : kept) {
+      if (polygonInside(slice[c].grid, outer.grid)) {
+        nested = true;
+        break;
+      }
+    }
+    if (nested) {
+      if (inner) inner->push_back(std::move(slice[c]));
+    } else {
+      kept.push_back(std::move(slice[c]));
+    }
+  }
+  return kept;
+}
+
+std::vector<FragmentContours> extractContours(const LabelImage& labels, const ContourOptions& options) {
+  const auto full = labels.GetLargestPossibleRegion().GetSize();
+  std::map<int, Box> boxes;
+  const std::uint16_t* l = labels.GetBufferPointer();
+  for (long k = 0; k < long(full[2]); ++k)
+    for (long j = 0; j < long(full[1]); ++j)
+      for (long i = 0; i < long(full[0]); ++i, ++l)
+        if (*l) boxes[*l].add(i, j, k);
+
+  const GridFrame frame = gridFrameOf(labels);
+  std::vector<FragmentContours> result;
+  for (const auto& [label, box] : boxes) {
+    if (!options.labels.empty() &&
+        std::find(options.labels.begin(), options.labels.end(), label) == options.labels.end())
+      continue;
+    LabelCrop crop = cropLabel(labels, label, box);
+    auto components = itk::ConnectedComponentImageFilter<MaskImage, LabelImage>::New();
+    components->SetInput(crop.mask);
+    components->SetFullyConnected(true);
+    auto relabel = itk::RelabelComponentImageFilter<LabelImage, LabelImage>::New();
+    relabel->SetInput(components->GetOutput());
+    relabel->SetMinimumObjectSize(static_cast<itk::SizeValueType>(std::max<std::int64_t>(1, options.minPieceVoxels)));
+    relabel->Update();
+    const LabelImage* pieces = relabel->GetOutput();
+    const auto size = pieces->GetLargestPossibleRegion().GetSize();
+    const std::size_t pieceCount = relabel->GetNumberOfObjects();
+
+    for (std::size_t p = 0; p < pieceCount; ++p) {
+      FragmentContours fragment;
+      fragment.label = label;
+      fragment.piece = static_cast<int>(p);
+      fragment.voxels = static_cast<std::int64_t>(relabel->GetSizeOfObjectsInPixels()[p]);
+      fragment.frame = frame;
+      const auto value = static_cast<std::uint16_t>(p + 1);
+      auto slice = Slice::New();
+      Slice::SizeType sliceSize{{size[0], size[1]}};
+      slice->SetRegions(sliceSize);
+      slice->Allocate();
+      for (std::size_t k = 0; k < size[2]; ++k) {
+        const std::uint16_t* plane = pieces->GetBufferPointer() + k * size[0] * size[1];
+        std::uint8_t* dst = slice->GetBufferPointer();
+        bool any = false;
+        for (std::size_t v = 0; v < size[0] * size[1]; ++v) any |= (dst[v] = plane[v] == value);
+        if (!any) continue;
+        const int sliceIndex = static_cast<int>(k + crop.offset[2]);
+        std::vector<Contour> contours;
+        for (std::vector<Vec2>& loop : marchingSquares(*slice)) {
+          Contour c;
+          c.slice = sliceIndex;
+          if (signedArea(loop) < 0) std::reverse(loop.begin(), loop.end());
+          for (const Vec2& v : loop) {
+            const Vec2 g(v.x() + double(crop.offset[0]), v.y() + double(crop.offset[1]));
+            c.grid.push_back(g);
+            c.points.push_back(frame.toPhysical(g.x(), g.y(), sliceIndex));
+          }
+          contours.push_back(std::move(c));
+        }
+        for (Contour& c : keepOuterContours(std::move(contours), &fragment.inner))
+          fragment.contours.push_back(options.simplifyToleranceMm > 0
+                                          ? simplifyContour(c, options.simplifyToleranceMm)
+                                          : std::move(c));
+      }
+      result.push_back(std::move(fragment));
+    }
+  }
+  return result;
+}
+
+}  // namespace fm

@@ -1,0 +1,32 @@
+#pragma once
+/// @file ContourExtraction.h
+/// Per fragment piece and per slice, the outer marching-squares contours of its mask (paper §2.2).
+#include "core/geometry/Contours.h"
+#include "core/imaging/ImageTypes.h"
+
+#include <vector>
+
+namespace fm {
+
+struct ContourOptions {
+  /// Contour simplification tolerance (mm): points closer than this to the simplified polyline
+  /// are dropped (Douglas–Peucker); the kept points are original contour points. 0 keeps all.
+  double simplifyToleranceMm = 0.0;
+  /// Pieces (connected components of one label) smaller than this many voxels are skipped:
+  /// a few voxels of a label map's noise carry no surface worth meshing.
+  std::int64_t minPieceVoxels = 8;
+  /// Only these labels (empty = every label of the map).
+  std::vector<int> labels;
+};
+
+/// Extracts, for each label and each of its connected pieces (26-connected), the outer contours
+/// of every slice (k = constant) through the ITK marching-squares filter at level 0.5. Contours
+/// are closed, counter-clockwise in (i, j), and nested ones are removed by the Feito–Torres
+/// inclusion test (kept in FragmentContours::inner for display). Ordered by label, then piece.
+std::vector<FragmentContours> extractContours(const LabelImage& labels, const ContourOptions& options);
+
+/// Keeps the contours of one slice that lie inside no other contour of it; the others are
+/// returned in @p inner. Contours must not cross (true of marching squares).
+std::vector<Contour> keepOuterContours(std::vector<Contour> slice, std::vector<Contour>* inner);
+
+}  // namespace fm

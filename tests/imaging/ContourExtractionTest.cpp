@@ -1,0 +1,139 @@
+#include "core/imaging/ContourExtraction.h"
+
+#include "LabelMaps.h"
+#include "core/geometry/InclusionTest.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fm {
+namespace {
+
+using test::labelMap;
+
+ContourOptions voxelPieces() {
+  ContourOptions o;
+  o.minPieceVoxels = 1;
+  return o;
+}
+ContourOptions simplified(double toleranceMm) {
+  ContourOptions o;
+  o.simplifyToleranceMm = toleranceMm;
+  return o;
+}
+
+/// One coordinate integral, the other at .5: a marching-squares vertex on a pixel edge midpoint.
+bool onEdgeMidpoint(const Vec2& g) {
+  const double fi = g.x() - std::floor(g.x()), fj = g.y() - std::floor(g.y());
+  return (fi == 0.0 && fj == 0.5) || (fi == 0.5 && fj == 0.0);
+}
+
+TEST(ContourExtraction, SingleVoxelGivesADiamondAroundIt) {
+  const auto labels = labelMap({{"...", ".1.", "..."}, {"...", "...", "..."}});
+  const auto fragments = extractContours(*labels, voxelPieces());
+  ASSERT_EQ(fragments.size(), 1u);
+  ASSERT_EQ(fragments[0].contours.size(), 1u);
+  const Contour& c = fragments[0].contours[0];
+  EXPECT_EQ(c.slice, 0);
+  ASSERT_EQ(c.points.size(), 4u);
+  EXPECT_GT(signedArea(c.grid), 0.0) << "outer contours run counter-clockwise";
+  EXPECT_DOUBLE_EQ(signedArea(c.grid), 0.5);
+  for (const Vec2& g : c.grid) {
+    EXPECT_TRUE(onEdgeMidpoint(g)) << g.transpose();
+    EXPECT_NEAR((g - Vec2(1, 1)).norm(), 0.5, 1e-12);
+  }
+}
+
+TEST(ContourExtraction, RingKeepsOuterAndRemovesInnerContour) {
+  // The hole is not filled here (a label map is taken as given): its contour is inner.
+  const auto labels = labelMap({{".......", ".11111.", ".1...1.", ".1...1.", ".1...1.", ".11111.", "......."}});
+  const auto fragments = extractContours(*labels, {});
+  ASSERT_EQ(fragments.size(), 1u);
+  EXPECT_EQ(fragments[0].contours.size(), 1u);
+  EXPECT_EQ(fragments[0].inner.size(), 1u);
+  EXPECT_EQ(fragments[0].voxels, 16);
+  // The outer contour of a 5x5 square: 5 midpoints per side.
+  EXPECT_EQ(fragments[0].contours[0].points.size(), 20u);
+  EXPECT_DOUBLE_EQ(signedArea(fragments[0].contours[0].grid), 25.0 - 0.5);
+}
+
+TEST(ContourExtraction, IslandInsideAHoleIsRemovedToo) {
+  const auto labels = labelMap({{".........", ".1111111.", ".1.....1.", ".1..1..1.", ".1.....1.", ".1111111.", "........."}});
+  ContourOptions options;
+  options.minPieceVoxels = 1;
+  const auto fragments = extractContours(*labels, options);
+  // The island is its own 26-connected piece, and on its own it is an outer contour.
+  ASSERT_EQ(fragments.size(), 2u);
+  EXPECT_EQ(fragments[0].contours.size(), 1u);
+  EXPECT_EQ(fragments[0].inner.size(), 1u);
+  EXPECT_EQ(fragments[1].piece, 1);
+  EXPECT_EQ(fragments[1].voxels, 1);
+}
+
+TEST(ContourExtraction, NestedContoursOfOneSliceAreFilteredByInclusion) {
+  auto square = [](double x0, double y0, double side) {
+    Contour c;
+    for (const Vec2& v : {Vec2(x0, y0), Vec2(x0 + side, y0), Vec2(x0 + side, y0 + side), Vec2(x0, y0 + side)}) {
+      c.grid.push_back(v);
+      c.points.emplace_back(v.x(), v.y(), 0);
+    }
+    return c;
+  };
+  std::vector<Contour> inner;
+  // Given smallest first: order must not matter.
+  const auto kept = keepOuterContours({square(3, 3, 1), square(20, 0, 5), square(2, 2, 4), square(0, 0, 10)}, &inner);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(inner.size(), 2u);
+  EXPECT_DOUBLE_EQ(std::abs(signedArea(kept[0].grid)), 100.0);
+  EXPECT_DOUBLE_EQ(std::abs(signedArea(kept[1].grid)), 25.0);
+}
+
+TEST(ContourExtraction, PiecesAndLabelsAreSeparateAndDiagonalsConnect) {
+  const auto labels = labelMap({{"11...22", "11...22", ".......", "1......"}, {"11.....", ".1.....", ".......", "......."}});
+  ContourOptions options;
+  options.minPieceVoxels = 1;
+  const auto fragments = extractContours(*labels, options);
+  ASSERT_EQ(fragments.size(), 3u);
+  EXPECT_EQ(fragments[0].label, 1);
+  EXPECT_EQ(fragments[0].piece, 0);
+  EXPECT_EQ(fragments[0].voxels, 7);
+  EXPECT_EQ(fragments[1].label, 1);
+  EXPECT_EQ(fragments[1].piece, 1);
+  EXPECT_EQ(fragments[1].voxels, 1);
+  EXPECT_EQ(fragments[2].label, 2);
+  // Both slices of the first piece, sorted by slice.
+  ASSERT_EQ(fragments[0].contours.size(), 2u);
+  EXPECT_EQ(fragments[0].contours[0].slice, 0);
+  EXPECT_EQ(fragments[0].contours[1].slice, 1);
+  options.labels = {2};
+  EXPECT_EQ(extractContours(*labels, options).size(), 1u);
+}
+
+TEST(ContourExtraction, PhysicalCoordinatesFollowTheGrid) {
+  const auto labels = labelMap({{"...", ".1.", "..."}, {"...", ".1.", "..."}}, Vec3(0.5, 0.5, 2.0));
+  const auto fragments = extractContours(*labels, voxelPieces());
+  ASSERT_EQ(fragments[0].contours.size(), 2u);
+  const Contour& top = fragments[0].contours[1];
+  for (std::size_t v = 0; v < top.points.size(); ++v) {
+    EXPECT_DOUBLE_EQ(top.points[v].x(), 0.5 * top.grid[v].x());
+    EXPECT_DOUBLE_EQ(top.points[v].y(), 0.5 * top.grid[v].y());
+    EXPECT_DOUBLE_EQ(top.points[v].z(), 2.0);
+  }
+}
+
+TEST(ContourExtraction, SimplificationKeepsASubsetOfThePoints) {
+  std::vector<std::string> rows(12, std::string(12, '.'));
+  for (int j = 1; j < 11; ++j) rows[j] = "." + std::string(10, '1') + ".";
+  const auto labels = labelMap({rows});
+  const auto all = extractContours(*labels, {});
+  const auto simple = extractContours(*labels, simplified(0.4));
+  ASSERT_EQ(all[0].contours.size(), 1u);
+  const auto& full = all[0].contours[0].grid;
+  const auto& kept = simple[0].contours[0].grid;
+  EXPECT_LT(kept.size(), full.size());
+  for (const Vec2& g : kept) EXPECT_NE(std::find(full.begin(), full.end(), g), full.end());
+}
+
+}  // namespace
+}  // namespace fm
