@@ -196,6 +196,25 @@ std::size_t countVerticesOffContours(const PointCloud& cloud, const TriMesh& mes
   return count;
 }
 
+std::size_t countCoincidentVertices(std::span<const Vec3> positions,
+                                    std::span<const Triangle> triangles) {
+  std::vector<PointId> ids;
+  ids.reserve(triangles.size() * 3);
+  for (const Triangle& t : triangles) ids.insert(ids.end(), t.begin(), t.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  const auto byPosition = [&](PointId a, PointId b) {
+    const Vec3 &p = positions[a], &q = positions[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  };
+  std::sort(ids.begin(), ids.end(), byPosition);
+  std::size_t count = 0;
+  for (std::size_t i = 1; i < ids.size(); ++i) {
+    count += positions[ids[i]] == positions[ids[i - 1]];
+  }
+  return count;
+}
+
 MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
                     const ValidateOptions& options) {
   MeshReport r;
@@ -231,6 +250,7 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
   r.degenerate = countDegenerateTriangles(positions, inRange);
   r.volumeMm3 = signedVolume(positions, inRange);
   r.areaMm2 = surfaceArea(positions, inRange);
+  r.coincidentVertices = countCoincidentVertices(positions, inRange);
   if (options.selfIntersections) {
     r.selfIntersections = countSelfIntersections(positions, inRange);
     r.selfIntersectionsChecked = true;

@@ -69,6 +69,12 @@ std::size_t countVerticesOffContours(const PointCloud& cloud, std::span<const Tr
 /// property, an id out of range, or a position that differs from the point's in any bit.
 std::size_t countVerticesOffContours(const PointCloud& cloud, const TriMesh& mesh);
 
+/// Used vertices at exactly the position of another used vertex (a group of k such vertices
+/// counts k - 1). Different ids at one point make a surface that touches itself there, which
+/// index-based topology cannot see and a file format without indices (STL) merges.
+std::size_t countCoincidentVertices(std::span<const Vec3> positions,
+                                    std::span<const Triangle> triangles);
+
 struct ValidateOptions {
   bool selfIntersections = true;  ///< run the (slowest) self-intersection test
 };
@@ -91,14 +97,16 @@ struct MeshReport {
   double volumeMm3 = 0;  ///< signed; positive for an outward closed mesh
   double areaMm2 = 0;
   std::size_t verticesOffContours = 0;
-  std::size_t vertices = 0;  ///< distinct vertices used by the triangles
+  std::size_t coincidentVertices = 0;  ///< see countCoincidentVertices()
+  std::size_t vertices = 0;            ///< distinct vertices used by the triangles
   std::size_t triangles = 0;
 
-  /// Closed, manifold, outward, and without degenerate, duplicate or intersecting triangles or
-  /// vertices off contours: the promise FragMesh makes for every fragment mesh.
+  /// Closed, manifold, outward, and without degenerate, duplicate or intersecting triangles,
+  /// vertices off contours or coincident vertices: the promise FragMesh makes for every
+  /// fragment mesh.
   bool valid() const {
     return closed && manifold && outward && degenerate == 0 && duplicates == 0 &&
-           selfIntersections == 0 && verticesOffContours == 0;
+           selfIntersections == 0 && verticesOffContours == 0 && coincidentVertices == 0;
   }
 };
 

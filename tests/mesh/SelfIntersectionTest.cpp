@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 namespace fm {
 namespace {
 
@@ -110,6 +113,80 @@ TEST(SelfIntersection, DentedSphereIntersectsItself) {
   Surface s = test::uvSphere(10, 12, 16);
   s.points[0] = Vec3(0, 0, -12);
   EXPECT_GT(countSelfIntersections(s.points, s.soup.triangles), 0u);
+}
+
+}  // namespace
+}  // namespace fm
+
+namespace fm {
+namespace {
+
+// Triangles with corners on a 3x3x3 integer grid: coplanar, collinear and touching cases
+// everywhere, which is where a wrong predicate or a missed case shows.
+std::vector<Vec3> gridPoints() {
+  std::vector<Vec3> p;
+  for (int z = 0; z < 3; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 3; ++x) p.emplace_back(x, y, z);
+  return p;
+}
+
+std::vector<Triangle> randomTriangles(const std::vector<Vec3>& p, std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<Triangle> out;
+  while (out.size() < n) {
+    const Triangle t{static_cast<PointId>(rng() % p.size()), static_cast<PointId>(rng() % p.size()),
+                     static_cast<PointId>(rng() % p.size())};
+    if (!isDegenerate(p, t)) out.push_back(t);
+  }
+  return out;
+}
+
+TEST(SelfIntersection, SymmetricAndIndependentOfCornerOrder) {
+  const std::vector<Vec3> p = gridPoints();
+  const std::vector<Triangle> tris = randomTriangles(p, 300, 11);
+  std::size_t hits = 0, pairs = 0;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    for (std::size_t j = i + 1; j < tris.size(); ++j) {
+      Triangle a = tris[i], b = tris[j];
+      std::array<PointId, 3> sa = a, sb = b;
+      std::sort(sa.begin(), sa.end());
+      std::sort(sb.begin(), sb.end());
+      if (sa == sb) continue;
+      const bool hit = trianglesIntersect(p, a, b);
+      ASSERT_EQ(hit, trianglesIntersect(p, b, a)) << i << " " << j;
+      ASSERT_EQ(hit, trianglesIntersect(p, {a[1], a[2], a[0]}, {b[2], b[1], b[0]}))
+          << i << " " << j;
+      hits += hit;
+      ++pairs;
+    }
+  }
+  // Both outcomes occur plenty, so the checks above were not vacuous.
+  EXPECT_GT(hits, pairs / 10);
+  EXPECT_LT(hits, pairs);
+}
+
+TEST(SelfIntersection, GridBroadPhaseFindsEveryPair) {
+  std::vector<Vec3> p = gridPoints();
+  for (Vec3& x : p) x *= 3.7;  // cell boundaries no longer fall on the grid
+  const std::vector<Triangle> tris = randomTriangles(p, 200, 5);
+  std::vector<std::pair<std::size_t, std::size_t>> brute;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    for (std::size_t j = i + 1; j < tris.size(); ++j) {
+      std::array<PointId, 3> sa = tris[i], sb = tris[j];
+      std::sort(sa.begin(), sa.end());
+      std::sort(sb.begin(), sb.end());
+      if (sa != sb && trianglesIntersect(p, tris[i], tris[j])) brute.emplace_back(i, j);
+    }
+  }
+  EXPECT_EQ(brute, selfIntersectingPairs(p, tris));
+}
+
+TEST(SelfIntersection, TouchingAtAPointOfAnEdgeCounts) {
+  // Corner of one triangle on the interior of an edge of another, no index shared.
+  const std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(4, 0, 0),  Vec3(0, 4, 0),
+                               Vec3(2, 0, 0), Vec3(2, -3, 1), Vec3(2, -3, -1)};
+  EXPECT_TRUE(trianglesIntersect(p, {0, 1, 2}, {3, 4, 5}));
 }
 
 }  // namespace

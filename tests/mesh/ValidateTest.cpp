@@ -114,6 +114,25 @@ TEST(Validate, TwoClosedTetrahedraOnOneVertexAreNonManifold) {
   EXPECT_DOUBLE_EQ(72.0, r.volumeMm3);
 }
 
+TEST(Validate, TouchingAtAPointWithTwoIdsIsCoincidentAndIntersecting) {
+  // As TwoClosedTetrahedraOnOneVertex, but the common point has an id in each: the ids say
+  // manifold, the geometry says the surface touches itself.
+  Surface s = tetrahedron();
+  s.points.insert(s.points.end(), {Vec3(0, 0, 0), Vec3(-6, 0, 0), Vec3(0, -6, 0), Vec3(0, 0, -6)});
+  for (Triangle t : tetrahedron().soup.triangles) {
+    for (PointId& v : t) v += 4;
+    std::swap(t[1], t[2]);
+    s.soup.add(t);
+  }
+  const MeshReport r = report(s);
+  EXPECT_TRUE(r.manifold);
+  EXPECT_EQ(1u, r.coincidentVertices);
+  EXPECT_EQ(8u, r.vertices);
+  EXPECT_EQ(9u, r.selfIntersections);  // each of 3 faces at one apex touches 3 at the other
+  EXPECT_FALSE(r.valid());
+  EXPECT_EQ(0u, report(tetrahedron()).coincidentVertices);
+}
+
 TEST(Validate, ThreeTrianglesOnOneEdge) {
   const std::vector<Vec3> points = {Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(-1, 0.5, 0),
                                     Vec3(-1, -0.5, 0)};
