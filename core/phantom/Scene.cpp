@@ -1,5 +1,7 @@
 #include "core/phantom/Scene.h"
 
+#include "core/phantom/Random.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -40,6 +42,20 @@ double fragmentDistance(const Scene& scene, const SceneFragment& f, const Vec3& 
   return d;
 }
 
+/// A deterministic position in [0, 1)^3 within cell (i, j, k). Jittered sampling: a midpoint grid
+/// is biased by up to half a cell times the area of a cut aligned with it; jitter is not.
+Vec3 jitter(int i, int j, int k) {
+  std::uint64_t h = mix64(static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull ^
+                          static_cast<std::uint64_t>(j) * 0xC2B2AE3D27D4EB4Full ^
+                          static_cast<std::uint64_t>(k) * 0x165667B19E3779F9ull);
+  Vec3 u;
+  for (int a = 0; a < 3; ++a) {
+    u[a] = static_cast<double>(h >> 43) * 0x1.0p-21;  // 21 bits per coordinate
+    h <<= 21;
+  }
+  return u;
+}
+
 }  // namespace
 
 void measureFragments(Scene& scene, int samplesPerBone) {
@@ -66,7 +82,7 @@ void measureFragments(Scene& scene, int samplesPerBone) {
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
-          const Vec3 q = box.min() + cell.cwiseProduct(Vec3(i + 0.5, j + 0.5, k + 0.5));
+          const Vec3 q = box.min() + cell.cwiseProduct(Vec3(i, j, k) + jitter(i, j, k));
           const double d = s * bone.shape->distance(q);
           if (d > 0.0) continue;
           for (std::size_t p = 0; p < pieces.size(); ++p) {

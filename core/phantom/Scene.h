@@ -48,8 +48,9 @@ struct Scene {
   double cortexMm = 2.0;             ///< thickness of the cortical shell (world mm)
 };
 
-/// Integrates each fragment's solid on a regular midpoint grid of about samplesPerBone points per
-/// bone (in the bone's box): sets volumeMm3 and a world box that contains the fragment.
+/// Integrates each fragment's solid on a jittered grid (one deterministic sample per cell) of about
+/// samplesPerBone points per bone (in the bone's box): sets volumeMm3 and a world box that contains
+/// the fragment.
 void measureFragments(Scene& scene, int samplesPerBone);
 
 /// What the scene holds at one point.

@@ -84,23 +84,33 @@ BonePlan condylePlan() {
   return b;
 }
 
-/// A tibia along z broken into `pieces` (2 or 3) displaced fragments by oblique fractures.
+/// A tibia along z broken into `pieces` (2 or 3) displaced fragments by oblique fractures
+/// through the plain shaft.
 BonePlan brokenTibiaPlan(const PlanContext& c, int pieces, const std::string& prefix) {
   LongBoneParams params;
   params.lengthMm = c.longBoneMm;
+  auto shape = std::make_shared<LongBoneShape>(params);
   BonePlan b;
-  b.shape = std::make_shared<LongBoneShape>(params);
+  b.shape = shape;
   b.elongated = true;
-  const double L = c.longBoneMm;
+  // An oblique plane rises by about 0.4 shaft radii across the shaft; keep that inside too.
+  const double tilt = 0.4 * params.shaftRadiusMm;
+  auto [low, high] = shape->plainShaft();
+  low += tilt;
+  high -= tilt;
+  const double mid = 0.5 * (low + high), half = std::max(0.5 * (high - low), 2.0 * tilt);
   if (pieces == 2) {
-    b.fractures.push_back(fracture({0, 0, 0.05 * L}, {0.4, 0.2, 1}, mixSeed(c.seed, 11), c.gapMm));
+    b.fractures.push_back(
+        fracture({0, 0, mid + 0.1 * half}, {0.4, 0.2, 1}, mixSeed(c.seed, 11), c.gapMm));
     b.fragments.push_back({prefix + "-distal", {{0, -1}}, {}});
     b.fragments.push_back(
         {prefix + "-proximal", {{0, 1}}, displaced(b.fractures[0], 0, 1, Vec3::UnitX())});
     return b;
   }
-  b.fractures.push_back(fracture({0, 0, -0.18 * L}, {-0.3, 0.25, 1}, mixSeed(c.seed, 12), c.gapMm));
-  b.fractures.push_back(fracture({0, 0, 0.2 * L}, {0.35, 0.15, 1}, mixSeed(c.seed, 13), c.gapMm));
+  b.fractures.push_back(
+      fracture({0, 0, mid - 0.6 * half}, {-0.3, 0.25, 1}, mixSeed(c.seed, 12), c.gapMm));
+  b.fractures.push_back(
+      fracture({0, 0, mid + 0.7 * half}, {0.35, 0.15, 1}, mixSeed(c.seed, 13), c.gapMm));
   b.fragments.push_back(
       {prefix + "-distal", {{0, -1}}, displaced(b.fractures[0], 0, -1, Vec3::UnitY())});
   b.fragments.push_back({prefix + "-shaft", {{0, 1}, {1, -1}}, {}});

@@ -67,6 +67,11 @@ double LongBoneShape::canalDistance(const Vec3& q) const {
   return sdf::capsule(unbowed(q), Vec3(0, 0, canalLow_), Vec3(0, 0, canalHigh_), p_.canalRadiusMm);
 }
 
+std::pair<double, double> LongBoneShape::plainShaft() const {
+  const double blend = 0.8 * p_.shaftRadiusMm;
+  return {zDistal_ + p_.distalRadiiMm.z() + blend, zProximal_ - p_.proximalRadiiMm.z() - blend};
+}
+
 Box3 LongBoneShape::bounds() const {
   const double rx = std::max({p_.proximalRadiiMm.x(), p_.distalRadiiMm.x(), p_.shaftRadiusMm});
   const double ry = std::max({p_.proximalRadiiMm.y(), p_.distalRadiiMm.y(), p_.shaftRadiusMm});

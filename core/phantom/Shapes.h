@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <limits>
+#include <utility>
 
 namespace fm {
 
@@ -63,6 +64,10 @@ class LongBoneShape final : public BoneShape {
   double canalDistance(const Vec3& q) const override;
   Box3 bounds() const override;
   const LongBoneParams& params() const { return p_; }
+  /// z range (bone frame, mm) where the shaft is a plain cylinder, clear of the ends' flare:
+  /// fractures placed here cut the surface square, with no thin lips. Empty (first > second)
+  /// when the bone is too short to have one.
+  std::pair<double, double> plainShaft() const;
 
  private:
   Vec3 unbowed(const Vec3& q) const;

@@ -3,8 +3,8 @@
 #include "PhantomTestSupport.h"
 #include "core/geometry/Error.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <chrono>
@@ -102,8 +102,8 @@ TEST(Phantom, PinnedOutputAcrossRunsAndBuilds) {
   // Golden hashes of the tiny default phantom: a change here changes every test input built on
   // the phantom. If the change is intended, update the numbers (printed on failure).
   const Phantom p = makePhantom(tiny());
-  EXPECT_EQ(hashVoxels(p.truth), 0ull);
-  EXPECT_EQ(hashVoxels(p.ct), 0ull);
+  EXPECT_EQ(hashVoxels(p.truth), 15365461388663290971ull);
+  EXPECT_EQ(hashVoxels(p.ct), 2394659551115970763ull);
 }
 
 TEST(Phantom, EachKindHasItsFragmentsWithPlausibleVolumes) {

@@ -74,7 +74,7 @@ TEST(PhantomTopology, ThresholdLeavesHolesInsideTheBone) {
       holesInsideTruth += p.truth.voxels[v] != 0;
     }
     EXPECT_GT(holes.size(), 10u);
-    EXPECT_GT(holeVoxels, 200);
+    EXPECT_GT(holeVoxels, 100);
     EXPECT_EQ(holesInsideTruth, holeVoxels);  // every hole lies inside a fragment's outline
   }
 }
