@@ -53,18 +53,21 @@ class SliceRasterizer {
 
   void run(int k, Phantom& out) const {
     const int nx = out.ct.size[0], ny = out.ct.size[1];
-    const double z = frame_.toPhysical(0, 0, k).z();
+    // The phantom's grid has identity direction, so a voxel's position is separable in i, j, k.
+    const Vec3& o = frame_.origin;
+    const Vec3& h = frame_.spacing;
+    const double z = o.z() + h.z() * k;
     std::vector<int> inSlice, inRow, candidates;
     for (int f = 0; f < static_cast<int>(boxes_.size()); ++f)
       if (!boxes_[f].isEmpty() && z >= boxes_[f].min().z() && z <= boxes_[f].max().z())
         inSlice.push_back(f);
     for (int j = 0; j < ny; ++j) {
-      const double y = frame_.toPhysical(0, j, k).y();
+      const double y = o.y() + h.y() * j;
       inRow.clear();
       for (int f : inSlice)
         if (y >= boxes_[f].min().y() && y <= boxes_[f].max().y()) inRow.push_back(f);
       for (int i = 0; i < nx; ++i) {
-        const Vec3 p = frame_.toPhysical(i, j, k);
+        const Vec3 p(o.x() + h.x() * i, y, z);
         candidates.clear();
         for (int f : inRow)
           if (p.x() >= boxes_[f].min().x() && p.x() <= boxes_[f].max().x()) candidates.push_back(f);
@@ -75,7 +78,7 @@ class SliceRasterizer {
         double hu = centre.hu;
         if (offsets_.size() > 1 && centre.margin < threshold_) {
           hu = 0.0;
-          for (const Vec3& o : offsets_) hu += sampler_.sample(p + o, candidates).hu;
+          for (const Vec3& offset : offsets_) hu += sampler_.sample(p + offset, candidates).hu;
           hu /= static_cast<double>(offsets_.size());
         }
         out.ct.voxels[v] = static_cast<float>(hu);

@@ -43,7 +43,8 @@ struct Phantom {
 
 /// Builds the phantom of options.kind. The grid is centred on the LPS origin with identity
 /// direction: frame.origin = -(size - 1) / 2 * spacing.
-/// Cost: about 0.3 us per voxel plus the bones' boxes; 512 x 512 x 300 takes a few seconds.
+/// Cost (one core): about 50 ns per voxel for the body and noise, more inside the bones' boxes;
+/// 512 x 512 x 300 takes 4-5 s of CPU (ca. 540 MB for the three grids); 40 x 40 x 24 about 10 ms.
 /// @throws InputError for sizes < 8, spacing <= 0, noiseHu < 0, supersampling outside 1..8,
 ///         longBoneFragments not 2 or 3
 Phantom makePhantom(const PhantomOptions& options);
