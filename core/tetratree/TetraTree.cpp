@@ -92,17 +92,20 @@ void TetraTree::split(NodeId id) {
 
   // Stable counting sort of the node's range by child: keeps PointId order inside each child.
   const std::uint32_t begin = nodes_[id].pointBegin, end = nodes_[id].pointEnd;
-  std::vector<int> which(end - begin);
+  scratchChild_.resize(std::max<std::size_t>(scratchChild_.size(), end - begin));
+  scratchOrder_.resize(std::max<std::size_t>(scratchOrder_.size(), end - begin));
   std::array<std::uint32_t, 9> start{};
   for (std::uint32_t i = begin; i < end; ++i) {
-    which[i - begin] = childOf(order_[i]);
-    ++start[which[i - begin] + 1];
+    const auto c = static_cast<std::uint8_t>(childOf(order_[i]));
+    scratchChild_[i - begin] = c;
+    ++start[c + 1];
   }
   for (int c = 0; c < count; ++c) start[c + 1] += start[c];
-  std::vector<PointId> sorted(end - begin);
   std::array<std::uint32_t, 9> fill = start;
-  for (std::uint32_t i = begin; i < end; ++i) sorted[fill[which[i - begin]]++] = order_[i];
-  std::copy(sorted.begin(), sorted.end(), order_.begin() + begin);
+  for (std::uint32_t i = begin; i < end; ++i) {
+    scratchOrder_[fill[scratchChild_[i - begin]]++] = order_[i];
+  }
+  std::copy(scratchOrder_.begin(), scratchOrder_.begin() + (end - begin), order_.begin() + begin);
 
   const NodeId first = static_cast<NodeId>(nodes_.size());
   const int level = nodes_[id].level + 1;

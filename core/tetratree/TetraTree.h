@@ -121,6 +121,10 @@ class TetraTree {
   std::vector<TetraNode> nodes_;
   std::vector<PointId> order_;
   std::vector<NodeId> leafOfPoint_;
+  /// Split scratch (child of each point, reordered ids), kept so a rebuild does not page-fault
+  /// fresh buffers in for every node.
+  std::vector<std::uint8_t> scratchChild_;
+  std::vector<PointId> scratchOrder_;
   std::uint64_t revision_ = 0;
   int depth_ = 1;
 };

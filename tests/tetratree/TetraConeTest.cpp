@@ -101,6 +101,34 @@ TEST(TetraCone, DirectionsOnFacePlanesLandInExactlyOneCone) {
   }
 }
 
+TEST(TetraCone, DirectionsARoundingOffVerticesLandInExactlyOneCone) {
+  // Vertex and edge-midpoint rays scaled by non-dyadic factors: rounding leaves each probe a few
+  // ulps off the ray, where up to six planes pass within rounding distance. A rounded dot product
+  // then gives sign patterns no direction has (no cone, or two); the exact sign does not.
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> scale(0.01, 100.0);
+  const std::vector<TetraCone> level5 = uniformCones(5);
+  std::vector<Vec3> probes;
+  for (std::size_t c = 0; c < level5.size(); ++c) {
+    for (int i = 0; i < 3; ++i) {
+      const Vec3& v = level5[c].vertex(i);
+      const Vec3 mid = v + level5[c].vertex((i + 1) % 3);
+      for (int k = 0; k < 3; ++k) {
+        probes.push_back(v * scale(rng));
+        probes.push_back(mid * scale(rng));
+        Vec3 nudged = v * scale(rng);
+        for (int a = 0; a < 3; ++a) {
+          if (rng() % 2) nudged[a] = std::nextafter(nudged[a], rng() % 2 ? 1e300 : -1e300);
+        }
+        probes.push_back(nudged);
+      }
+    }
+  }
+  int failures = 0;
+  for (const Vec3& d : probes) failures += holders(level5, d) != 1 ? 1 : 0;
+  EXPECT_EQ(failures, 0) << "of " << probes.size() << " probes";
+}
+
 TEST(TetraCone, FacesOnAParentPlaneShareItsNormalBitForBit) {
   for (const TetraCone& parent : uniformCones(3)) {
     const auto kids = parent.children();
