@@ -45,8 +45,8 @@ struct Prepared {
   std::vector<Vec3> points;  ///< positions in the output frame
 };
 
-Prepared prepare(const TriMesh& mesh, Frame frame) {
-  Prepared p{fromOpenMesh(mesh), {}};
+Prepared prepare(MeshArrays arrays, Frame frame) {
+  Prepared p{std::move(arrays), {}};
   p.points.reserve(p.arrays.positions.size());
   for (const Vec3& x : p.arrays.positions) p.points.push_back(inFrame(x, frame));
   return p;
@@ -205,6 +205,22 @@ std::string encodeVtp(const Prepared& p, Frame frame, const std::string& descrip
   return out;
 }
 
+std::string encode(MeshArrays arrays, MeshFormat format, Frame frame,
+                   const std::string& description) {
+  const Prepared p = prepare(std::move(arrays), frame);
+  switch (format) {
+    case MeshFormat::Stl:
+      return encodeStl(p, frame, description);
+    case MeshFormat::Ply:
+      return encodePly(p, frame, description);
+    case MeshFormat::Obj:
+      return encodeObj(p, frame, description);
+    case MeshFormat::Vtp:
+      return encodeVtp(p, frame, description);
+  }
+  return {};
+}
+
 }  // namespace
 
 std::optional<MeshFormat> formatFromExtension(const std::filesystem::path& path) {
@@ -220,35 +236,46 @@ std::optional<MeshFormat> formatFromExtension(const std::filesystem::path& path)
 
 std::string encodeMesh(const TriMesh& mesh, MeshFormat format, Frame frame,
                        const std::string& description) {
-  const Prepared p = prepare(mesh, frame);
-  switch (format) {
-    case MeshFormat::Stl:
-      return encodeStl(p, frame, description);
-    case MeshFormat::Ply:
-      return encodePly(p, frame, description);
-    case MeshFormat::Obj:
-      return encodeObj(p, frame, description);
-    case MeshFormat::Vtp:
-      return encodeVtp(p, frame, description);
-  }
-  return {};
+  return encode(fromOpenMesh(mesh), format, frame, description);
 }
 
-void exportMesh(const TriMesh& mesh, const std::filesystem::path& target,
-                const ExportOptions& options) {
+namespace {
+
+MeshFormat formatOf(const std::filesystem::path& target, const ExportOptions& options) {
   const std::optional<MeshFormat> format =
       options.format ? options.format : formatFromExtension(target);
   if (!format) {
     throw InputError("cannot tell the mesh format of " + target.string() +
                      ": use the extension .stl, .ply, .obj or .vtp");
   }
-  // Refused before encoding: a protected target is an error whatever the mesh.
-  refuseProtectedTarget(target, options.protectedPaths);
+  return *format;
+}
+
+void writeBytes(const std::filesystem::path& target, const std::string& bytes,
+                const ExportOptions& options) {
   AtomicWriteOptions atomic;
   atomic.protectedPaths = options.protectedPaths;
   atomic.write = options.write;
-  writeFileAtomically(target, encodeMesh(mesh, *format, options.frame, options.description),
-                      atomic);
+  writeFileAtomically(target, bytes, atomic);
+}
+
+}  // namespace
+
+void exportMesh(const TriMesh& mesh, const std::filesystem::path& target,
+                const ExportOptions& options) {
+  const MeshFormat format = formatOf(target, options);
+  // Refused before encoding: a protected target is an error whatever the mesh.
+  refuseProtectedTarget(target, options.protectedPaths);
+  writeBytes(target, encode(fromOpenMesh(mesh), format, options.frame, options.description),
+             options);
+}
+
+void exportMesh(const PointCloud& cloud, const TriangleSoup& soup,
+                const std::filesystem::path& target, const ExportOptions& options) {
+  const MeshFormat format = formatOf(target, options);
+  refuseProtectedTarget(target, options.protectedPaths);
+  writeBytes(target, encode(arraysOf(cloud, soup), format, options.frame, options.description),
+             options);
 }
 
 }  // namespace fm

@@ -2,8 +2,12 @@
 /// @file Export.h
 /// Writing a fragment mesh for other programs: binary STL, binary PLY, OBJ and VTK XML PolyData.
 /// Every export is atomic (core/mesh/AtomicFile.h) and never replaces an input file.
+/// The writers are our own rather than OpenMesh::IO's: they must write the whole file to memory
+/// first (for the atomic replace), state the patient frame, keep float64 coordinates in PLY and
+/// OBJ, and carry the named provenance properties; the tests read every file back with OpenMesh.
 #include "core/mesh/AtomicFile.h"
 #include "core/mesh/MeshTypes.h"
+#include "core/mesh/TriangleSoup.h"
 
 #include <filesystem>
 #include <optional>
@@ -45,6 +49,14 @@ struct ExportOptions {
 /// @throws IoError when the file cannot be written; the target is then left as it was.
 void exportMesh(const TriMesh& mesh, const std::filesystem::path& target,
                 const ExportOptions& options = {});
+
+/// Exports a triangle soup over @p cloud as it is, manifold or not: the used points become the
+/// vertices (with their point ids and slices). Meant for looking at a mesh that failed
+/// validation; a valid mesh goes through toOpenMesh() and the overload above.
+/// @throws InputError for an id out of range, an unknown extension or a protected target.
+/// @throws IoError when the file cannot be written.
+void exportMesh(const PointCloud& cloud, const TriangleSoup& soup,
+                const std::filesystem::path& target, const ExportOptions& options = {});
 
 /// The file contents exportMesh() would write, for callers that store them elsewhere.
 std::string encodeMesh(const TriMesh& mesh, MeshFormat format, Frame frame,

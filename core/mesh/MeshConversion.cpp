@@ -72,6 +72,31 @@ TriMesh toOpenMesh(const PointCloud& cloud, const TriangleSoup& soup) {
   return mesh;
 }
 
+MeshArrays arraysOf(const PointCloud& cloud, const TriangleSoup& soup) {
+  if (countVerticesOffContours(cloud, soup.triangles) > 0) {
+    throw InputError("triangle soup names points that the point cloud does not have");
+  }
+  MeshArrays out;
+  std::vector<PointId> local(cloud.size(), 0);
+  std::vector<bool> used(cloud.size(), false);
+  for (const Triangle& t : soup.triangles) {
+    for (PointId id : t) used[id] = true;
+  }
+  for (PointId id = 0; id < cloud.size(); ++id) {
+    if (!used[id]) continue;
+    local[id] = static_cast<PointId>(out.positions.size());
+    out.positions.push_back(cloud[id].position);
+    out.pointIds.push_back(id);
+    out.slices.push_back(cloud[id].slice);
+  }
+  for (std::size_t i = 0; i < soup.size(); ++i) {
+    const Triangle& t = soup.triangles[i];
+    out.soup.add({local[t[0]], local[t[1]], local[t[2]]}, soup.cone.empty() ? -1 : soup.cone[i],
+                 soup.step.empty() ? -1 : soup.step[i]);
+  }
+  return out;
+}
+
 MeshArrays fromOpenMesh(const TriMesh& mesh) {
   MeshArrays out;
   out.positions.reserve(mesh.n_vertices());

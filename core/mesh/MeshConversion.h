@@ -28,6 +28,12 @@ struct MeshArrays {
   std::vector<int> slices;        ///< per vertex; empty when the mesh has no "fm:slice"
 };
 
+/// The used points of @p soup as plain arrays, renumbered 0.. in increasing PointId order, with
+/// their PointIds and slices; works for any soup, manifold or not (e.g. to export a mesh that
+/// failed validation for inspection).
+/// @throws InputError when a triangle names a point that @p cloud does not have.
+MeshArrays arraysOf(const PointCloud& cloud, const TriangleSoup& soup);
+
 /// Flattens @p mesh (triangles only; a non-triangle face is fanned from its first vertex).
 MeshArrays fromOpenMesh(const TriMesh& mesh);
 

@@ -77,6 +77,8 @@ std::size_t countCoincidentVertices(std::span<const Vec3> positions,
 
 struct ValidateOptions {
   bool selfIntersections = true;  ///< run the (slowest) self-intersection test
+
+  bool operator==(const ValidateOptions&) const = default;
 };
 
 /// Everything the validators say about one surface.

@@ -258,3 +258,34 @@ TEST_F(Export, ExportReplacesAnExistingFile) {
 
 }  // namespace
 }  // namespace fm
+
+namespace fm {
+namespace {
+
+TEST(ExportSoup, NonManifoldSoupCanBeWrittenForInspection) {
+  const std::vector<Vec3> points = {Vec3(0, 0, 0),    Vec3(0, 0, 1),     Vec3(1, 0, 0),
+                                    Vec3(-1, 0.5, 0), Vec3(-1, -0.5, 0), Vec3(9, 9, 9)};
+  const PointCloud cloud = test::cloudOf(points);
+  TriangleSoup soup = test::soupOf({{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
+  soup.step = {7, 8, 9};
+  const std::filesystem::path file =
+      std::filesystem::path(FRAGMESH_TEST_BINARY_DIR) / "export_soup_nonmanifold.obj";
+  exportMesh(cloud, soup, file);
+  // Counted in the text: OpenMesh's reader would duplicate vertices to fit the third face in.
+  std::ifstream in(file);
+  std::size_t vertices = 0, faces = 0;
+  for (std::string line; std::getline(in, line);) {
+    vertices += line.rfind("v ", 0) == 0;
+    faces += line.rfind("f ", 0) == 0;
+  }
+  EXPECT_EQ(5u, vertices);  // the unused point 5 is left out
+  EXPECT_EQ(3u, faces);
+  const std::string ply =
+      encodeMesh(toOpenMesh(cloud, test::soupOf({{0, 1, 2}})), MeshFormat::Ply, Frame::Lps);
+  EXPECT_NE(std::string::npos, ply.find("element vertex 3"));
+  soup.triangles[0][0] = 42;
+  EXPECT_THROW(exportMesh(cloud, soup, file), InputError);
+}
+
+}  // namespace
+}  // namespace fm
