@@ -1,0 +1,93 @@
+#include "core/sewing/ChainStrip.h"
+
+#include <cstdint>
+#include <limits>
+
+namespace fm {
+namespace {
+
+double area(const PointCloud& cloud, PointId a, PointId b, PointId c) {
+  return 0.5 * (cloud[b].position - cloud[a].position)
+                   .cross(cloud[c].position - cloud[a].position)
+                   .norm();
+}
+
+/// The paper's greedy rule: advance on the shorter new rung.
+std::vector<Triangle> greedy(const PointCloud& cloud, std::span<const PointId> lower,
+                             std::span<const PointId> upper) {
+  std::vector<Triangle> out;
+  std::size_t i = 0, j = 0;
+  const std::size_t n = lower.size() - 1, m = upper.size() - 1;
+  while (i < n || j < m) {
+    bool advanceLower = j == m;
+    if (i < n && j < m) {
+      const double dA = (cloud[lower[i]].position - cloud[upper[j + 1]].position).squaredNorm();
+      const double dB = (cloud[upper[j]].position - cloud[lower[i + 1]].position).squaredNorm();
+      advanceLower = dB <= dA;
+    }
+    if (advanceLower) {
+      out.push_back({lower[i], lower[i + 1], upper[j]});
+      ++i;
+    } else {
+      out.push_back({upper[j + 1], upper[j], lower[i]});
+      ++j;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<Triangle>> tileChains(
+    const PointCloud& cloud, std::span<const PointId> lower, std::span<const PointId> upper,
+    const std::function<bool(PointId, PointId)>& edgeExists, std::size_t maxOptimalCells) {
+  const std::size_t n = lower.size() - 1, m = upper.size() - 1;
+  if (lower.empty() || upper.empty() || n + m == 0) return std::nullopt;
+  if ((n + 1) * (m + 1) > maxOptimalCells) return greedy(cloud, lower, upper);
+
+  // cost[i][j]: least area tiling from (0, 0) to rung (i, j); from[i][j]: 1 came by advancing
+  // the lower chain, 2 the upper one.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::size_t w = m + 1;
+  std::vector<double> cost((n + 1) * w, kInf);
+  std::vector<std::uint8_t> from((n + 1) * w, 0);
+  cost[0] = 0.0;
+  auto blocked = [&](std::size_t i, std::size_t j) {
+    if (i == n && j == m) return false;  // the end rung is the gap's own boundary
+    return edgeExists && edgeExists(lower[i], upper[j]);
+  };
+  for (std::size_t i = 0; i <= n; ++i)
+    for (std::size_t j = 0; j <= m; ++j) {
+      const double here = cost[i * w + j];
+      if (here == kInf) continue;
+      if (i < n && !blocked(i + 1, j)) {
+        const double c = here + area(cloud, lower[i], lower[i + 1], upper[j]);
+        if (c < cost[(i + 1) * w + j]) {
+          cost[(i + 1) * w + j] = c;
+          from[(i + 1) * w + j] = 1;
+        }
+      }
+      if (j < m && !blocked(i, j + 1)) {
+        const double c = here + area(cloud, upper[j + 1], upper[j], lower[i]);
+        if (c < cost[i * w + j + 1]) {
+          cost[i * w + j + 1] = c;
+          from[i * w + j + 1] = 2;
+        }
+      }
+    }
+  if (cost[n * w + m] == kInf) return std::nullopt;
+  std::vector<Triangle> out;
+  out.reserve(n + m);
+  for (std::size_t i = n, j = m; i + j > 0;) {
+    if (from[i * w + j] == 1) {
+      out.push_back({lower[i - 1], lower[i], upper[j]});
+      --i;
+    } else {
+      out.push_back({upper[j], upper[j - 1], lower[i]});
+      --j;
+    }
+  }
+  return std::vector<Triangle>(out.rbegin(), out.rend());
+}
+
+}  // namespace fm

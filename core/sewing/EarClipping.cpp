@@ -1,0 +1,73 @@
+#include "core/sewing/EarClipping.h"
+
+#include "core/mesh/Predicates.h"
+
+namespace fm {
+namespace {
+
+/// Twice the signed area of the polygon in grid coordinates; only its sign is used.
+double signedArea2(const PointCloud& cloud, std::span<const PointId> loop) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec2& a = cloud[loop[i]].grid;
+    const Vec2& b = cloud[loop[(i + 1) % loop.size()]].grid;
+    s += a.x() * b.y() - a.y() * b.x();
+  }
+  return s;
+}
+
+/// p inside or on the closed triangle (a, b, c) of orientation sign s.
+bool inClosedTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c, int s) {
+  return orient2d(a, b, p) * s >= 0 && orient2d(b, c, p) * s >= 0 &&
+         orient2d(c, a, p) * s >= 0;
+}
+
+}  // namespace
+
+std::optional<std::vector<Triangle>> earClip(const PointCloud& cloud,
+                                             std::span<const PointId> loop) {
+  const std::size_t n = loop.size();
+  if (n < 3) return std::nullopt;
+  const double a2 = signedArea2(cloud, loop);
+  if (a2 == 0.0) return std::nullopt;
+  const int s = a2 > 0 ? 1 : -1;
+
+  // Doubly linked ring over loop positions.
+  std::vector<std::size_t> prev(n), next(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    prev[i] = (i + n - 1) % n;
+    next[i] = (i + 1) % n;
+  }
+  auto g = [&](std::size_t i) -> const Vec2& { return cloud[loop[i]].grid; };
+  auto convex = [&](std::size_t i) { return orient2d(g(prev[i]), g(i), g(next[i])) == s; };
+  auto isEar = [&](std::size_t i) {
+    if (!convex(i)) return false;
+    const std::size_t a = prev[i], c = next[i];
+    // Only non-convex vertices can lie in an ear of a simple polygon.
+    for (std::size_t k = next[c]; k != a; k = next[k])
+      if (!convex(k) && inClosedTriangle(g(k), g(a), g(i), g(c), s)) return false;
+    return true;
+  };
+
+  std::vector<Triangle> out;
+  out.reserve(n - 2);
+  std::size_t remaining = n, i = 0, sinceEar = 0;
+  while (remaining > 3) {
+    if (isEar(i)) {
+      out.push_back({loop[prev[i]], loop[i], loop[next[i]]});
+      next[prev[i]] = next[i];
+      prev[next[i]] = prev[i];
+      i = prev[i];
+      --remaining;
+      sinceEar = 0;
+    } else {
+      i = next[i];
+      if (++sinceEar > remaining) return std::nullopt;
+    }
+  }
+  if (orient2d(g(prev[i]), g(i), g(next[i])) != s) return std::nullopt;
+  out.push_back({loop[prev[i]], loop[i], loop[next[i]]});
+  return out;
+}
+
+}  // namespace fm

@@ -1,0 +1,24 @@
+#pragma once
+/// @file EarClipping.h
+/// Caps: a contour polygon triangulated in its own slice plane over its own vertices (no new
+/// vertices), on the exact (i, j) grid coordinates with exact orientation tests, so the
+/// collinear runs marching squares produces never yield zero-area triangles.
+#include "core/geometry/PointCloud.h"
+#include "core/mesh/TriangleSoup.h"
+
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace fm {
+
+/// Ear clipping of the simple polygon @p loop (ids of points on one slice; the last connects to
+/// the first), using cloud[id].grid. Triangles keep the loop's orientation: each is
+/// (prev, ear, next) in loop order, so a counter-clockwise loop gives triangles facing +k in
+/// index space and a clockwise one triangles facing -k. Either orientation is accepted.
+/// An ear must be strictly convex and hold no other loop vertex inside or on its boundary.
+/// @return n - 2 triangles, or nullopt when no ear can be found (a non-simple or zero-area loop)
+std::optional<std::vector<Triangle>> earClip(const PointCloud& cloud,
+                                             std::span<const PointId> loop);
+
+}  // namespace fm

@@ -1,0 +1,25 @@
+#pragma once
+/// @file MinAreaTriangulation.h
+/// The fallback for a non-planar boundary loop: the triangulation of the polygon over its own
+/// vertices with least total area (dynamic programming over sub-polygons, O(n^3) time, O(n^2)
+/// memory), avoiding diagonals that already are mesh edges.
+#include "core/geometry/PointCloud.h"
+#include "core/mesh/TriangleSoup.h"
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace fm {
+
+/// Triangulates @p loop (ids; the last connects to the first) into n - 2 triangles (v_i, v_k,
+/// v_j), i < k < j in loop order, so each loop edge keeps its direction. Zero-area triangles
+/// (exactly collinear corners) are not used.
+/// @param[in] edgeExists  a diagonal it returns true for is not used; null: none avoided
+/// @return nullopt when n < 3 or no triangulation avoids the forbidden diagonals
+std::optional<std::vector<Triangle>> minAreaTriangulation(
+    const PointCloud& cloud, std::span<const PointId> loop,
+    const std::function<bool(PointId, PointId)>& edgeExists);
+
+}  // namespace fm

@@ -1,0 +1,485 @@
+#include "core/sewing/SewFragment.h"
+
+#include "core/geometry/Error.h"
+#include "core/sewing/ChainStrip.h"
+#include "core/sewing/EarClipping.h"
+#include "core/sewing/HalfEdgeGuard.h"
+#include "core/sewing/MinAreaTriangulation.h"
+#include "core/sewing/SlabHoles.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace fm {
+namespace {
+
+/// The frame maps index space to mm with a reflection: patch triangles were flipped to face out
+/// in mm, so they are flipped back to work in index space, where contour order fixes every
+/// orientation, and the result is flipped once at the end.
+bool isMirrored(const GridFrame& frame) {
+  const Eigen::Matrix3d m = frame.direction * frame.spacing.asDiagonal();
+  return m.determinant() < 0.0;
+}
+
+Triangle flipped(Triangle t) {
+  std::swap(t[1], t[2]);
+  return t;
+}
+
+NodeId commonAncestor(const TetraTree& tree, NodeId a, NodeId b) {
+  while (a != b) {
+    if (tree.node(a).level >= tree.node(b).level)
+      a = tree.node(a).parent;
+    else
+      b = tree.node(b).parent;
+  }
+  return a;
+}
+
+/// A fill to run at a tree node.
+struct Job {
+  SewKind kind = SewKind::Seam;
+  NodeId node = kRootNode;
+  double widthMm = 0.0;
+  int slice = 0;                  ///< lower slice of the pair; a cap's own slice
+  std::vector<PointId> loop;      ///< the hole (seam, cap) or the lower contour (ring)
+  std::vector<PointId> upper;     ///< ring: the upper contour, forward
+  std::array<int, 2> patches{-1, -1};
+};
+
+/// The loop cut into maximal runs of points on one slice, starting at a run boundary.
+std::vector<std::vector<PointId>> sliceRuns(const PointCloud& cloud,
+                                            const std::vector<PointId>& loop) {
+  const std::size_t n = loop.size();
+  std::size_t start = 0;
+  while (start < n && cloud[loop[start]].slice == cloud[loop[(start + n - 1) % n]].slice) ++start;
+  if (start == n) return {loop};
+  std::vector<std::vector<PointId>> runs;
+  for (std::size_t i = 0; i < n; ++i) {
+    const PointId v = loop[(start + i) % n];
+    if (runs.empty() || cloud[runs.back().back()].slice != cloud[v].slice) runs.emplace_back();
+    runs.back().push_back(v);
+  }
+  return runs;
+}
+
+double distanceMm(const PointCloud& cloud, PointId a, PointId b) {
+  return (cloud[a].position - cloud[b].position).norm();
+}
+
+/// Crossing-number point-in-polygon on grid coordinates.
+bool insideGrid(const PointCloud& cloud, const Vec2& p, const std::vector<PointId>& polygon) {
+  bool in = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Vec2& a = cloud[polygon[i]].grid;
+    const Vec2& b = cloud[polygon[j]].grid;
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+bool overlap(const PointCloud& cloud, const std::vector<PointId>& a,
+             const std::vector<PointId>& b) {
+  for (PointId v : a)
+    if (insideGrid(cloud, cloud[v].grid, b)) return true;
+  for (PointId v : b)
+    if (insideGrid(cloud, cloud[v].grid, a)) return true;
+  return false;
+}
+
+std::vector<PointId> contourFrom(const PointCloud& cloud, PointId start) {
+  std::vector<PointId> out{start};
+  for (PointId p = cloud[start].next; p != start; p = cloud[p].next) out.push_back(p);
+  return out;
+}
+
+class Sewer {
+ public:
+  Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options)
+      : cloud_(cloud), tree_(tree), options_(options) {}
+
+  SewingResult run(const std::vector<LeafPatches>& patchesPerLeaf);
+
+ private:
+  void collectPatches(const std::vector<LeafPatches>& patchesPerLeaf);
+  void planSlab(int k, const std::vector<std::uint32_t>& lower,
+                const std::vector<std::uint32_t>& upper);
+  void runJob(const Job& job);
+  bool fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                std::vector<std::vector<PointId>>& polylines, bool& branched);
+  void runFallback();
+  void addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int slice,
+               const std::vector<Triangle>& triangles, std::vector<std::vector<PointId>> polylines,
+               double widthMm);
+  bool exists(PointId a, PointId b) const { return guard_.hasEdge(a, b); }
+
+  const PointCloud& cloud_;
+  const TetraTree& tree_;
+  const SewingOptions& options_;
+  HalfEdgeGuard guard_;
+  SewingResult result_;
+  std::vector<std::vector<Triangle>> patchTriangles_;  ///< index-space orientation
+  std::map<int, std::vector<Triangle>> slabTriangles_;
+  std::map<int, std::vector<int>> slabOwners_;
+  std::map<NodeId, std::vector<Job>> jobs_;
+  std::vector<Job> caps_;
+};
+
+void Sewer::collectPatches(const std::vector<LeafPatches>& patchesPerLeaf) {
+  const bool mirrored = isMirrored(cloud_.frame);
+  for (const LeafPatches& lp : patchesPerLeaf) {
+    if (lp.leaf >= tree_.nodes().size() || !tree_.node(lp.leaf).isLeaf())
+      throw InputError("sewing: node " + std::to_string(lp.leaf) + " is not a tetra-tree leaf");
+    for (const Patch& patch : lp.patches) {
+      const int index = static_cast<int>(patchTriangles_.size());
+      result_.patchLeaf.push_back(lp.leaf);
+      std::vector<Triangle>& tris = patchTriangles_.emplace_back();
+      for (const Triangle& t : patch.triangles) {
+        for (PointId v : t)
+          if (v >= cloud_.size())
+            throw InputError("sewing: a patch names point " + std::to_string(v) +
+                             ", but the fragment has " + std::to_string(cloud_.size()));
+        tris.push_back(mirrored ? flipped(t) : t);
+        const int lo = std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
+        const int hi = std::max({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
+        if (hi != lo + 1) continue;  // not a slice-pair triangle: left out of hole finding
+        slabTriangles_[lo].push_back(tris.back());
+        slabOwners_[lo].push_back(index);
+      }
+    }
+  }
+}
+
+void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
+                     const std::vector<std::uint32_t>& upper) {
+  const std::vector<Triangle>& tris = slabTriangles_[k];
+  const std::vector<int>& owners = slabOwners_[k];
+  const std::vector<SlabHole> holes = findSlabHoles(cloud_, k, lower, upper, tris, owners);
+  std::vector<const SlabHole*> wholeLower, wholeUpper;
+  for (const SlabHole& hole : holes) {
+    if (!hole.closed || hole.loop.size() < 2) continue;
+    const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, hole.loop);
+    if (runs.size() == 1) {
+      (cloud_[hole.loop[0]].slice == k ? wholeLower : wholeUpper).push_back(&hole);
+      continue;
+    }
+    Job job;
+    job.slice = k;
+    job.loop = hole.loop;
+    for (const auto& r : runs)
+      job.widthMm = std::max(job.widthMm, distanceMm(cloud_, r.front(), r.back()));
+    job.node = hole.patches.empty() ? kRootNode : result_.patchLeaf[hole.patches.front()];
+    for (int p : hole.patches) job.node = commonAncestor(tree_, job.node, result_.patchLeaf[p]);
+    for (std::size_t i = 0; i < 2 && i < hole.patches.size(); ++i)
+      job.patches[i] = hole.patches[i];
+    if (job.widthMm > options_.maxGapMm && job.node != kRootNode) {
+      job.node = kRootNode;
+      ++result_.counts.deferredGaps;
+    }
+    jobs_[job.node].push_back(std::move(job));
+  }
+
+  // Whole contours no patch touched on this side: a ring where exactly one whole contour faces
+  // it across the slice pair, a cap otherwise.
+  std::vector<int> partnerOfLower(wholeLower.size(), -1);
+  std::vector<int> partners(wholeUpper.size(), 0);
+  std::vector<int> lowerPartners(wholeLower.size(), 0);
+  for (std::size_t a = 0; a < wholeLower.size(); ++a)
+    for (std::size_t b = 0; b < wholeUpper.size(); ++b)
+      if (overlap(cloud_, wholeLower[a]->loop, wholeUpper[b]->loop)) {
+        ++lowerPartners[a];
+        ++partners[b];
+        partnerOfLower[a] = static_cast<int>(b);
+      }
+  std::vector<bool> upperRinged(wholeUpper.size(), false);
+  for (std::size_t a = 0; a < wholeLower.size(); ++a) {
+    const int b = partnerOfLower[a];
+    if (lowerPartners[a] == 1 && partners[static_cast<std::size_t>(b)] == 1) {
+      Job job;
+      job.kind = SewKind::Ring;
+      job.slice = k;
+      // Cut both loops at their closest pair of points.
+      double best = std::numeric_limits<double>::infinity();
+      PointId pa = 0, pb = 0;
+      for (PointId u : wholeLower[a]->loop)
+        for (PointId v : wholeUpper[static_cast<std::size_t>(b)]->loop)
+          if (const double d = distanceMm(cloud_, u, v); d < best) {
+            best = d;
+            pa = u;
+            pb = v;
+          }
+      job.loop = contourFrom(cloud_, pa);
+      job.upper = contourFrom(cloud_, pb);
+      job.node = tree_.leafOf(pa);
+      for (PointId v : job.loop) job.node = commonAncestor(tree_, job.node, tree_.leafOf(v));
+      for (PointId v : job.upper) job.node = commonAncestor(tree_, job.node, tree_.leafOf(v));
+      jobs_[job.node].push_back(std::move(job));
+      upperRinged[static_cast<std::size_t>(b)] = true;
+    } else {
+      caps_.push_back({SewKind::Cap, kRootNode, 0.0, k, wholeLower[a]->loop, {}, {-1, -1}});
+    }
+  }
+  for (std::size_t b = 0; b < wholeUpper.size(); ++b)
+    if (!upperRinged[b])
+      caps_.push_back({SewKind::Cap, kRootNode, 0.0, k + 1, wholeUpper[b]->loop, {}, {-1, -1}});
+}
+
+bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                     std::vector<std::vector<PointId>>& polylines, bool& branched) {
+  const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
+  if (runs.size() < 2) return false;
+  auto existsFn = [this](PointId a, PointId b) { return exists(a, b); };
+  if (runs.size() == 2) {
+    const bool firstLower = cloud_[runs[0][0]].slice == k;
+    const std::vector<PointId>& lower = runs[firstLower ? 0 : 1];
+    std::vector<PointId> upper(runs[firstLower ? 1 : 0].rbegin(), runs[firstLower ? 1 : 0].rend());
+    auto tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells);
+    if (!tiles || !guard_.tryAdd(*tiles)) return false;
+    out.insert(out.end(), tiles->begin(), tiles->end());
+    polylines.push_back(lower);
+    polylines.push_back(std::move(upper));
+    return true;
+  }
+  // A branching saddle: bridge two chains on one slice, preferring chains of different contours
+  // (the gap between two branches lies outside the bone; a chord of one contour may not).
+  branched = true;
+  const std::size_t n = loop.size();
+  std::vector<int> runOf(n);
+  std::unordered_map<PointId, std::size_t> pos;
+  {
+    std::size_t start = 0;
+    while (cloud_[loop[start]].slice == cloud_[loop[(start + n - 1) % n]].slice) ++start;
+    int r = -1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t at = (start + i) % n;
+      if (i == 0 || cloud_[loop[at]].slice != cloud_[loop[(at + n - 1) % n]].slice) ++r;
+      runOf[at] = r;
+    }
+  }
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t bi = n, bj = n;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const PointId a = loop[i], b = loop[j];
+      if (runOf[i] == runOf[j] || cloud_[a].slice != cloud_[b].slice || a == b) continue;
+      if (exists(a, b)) continue;
+      double d = distanceMm(cloud_, a, b);
+      if (cloud_[a].contour == cloud_[b].contour) d += 1e6;
+      if (d < best) {
+        best = d;
+        bi = i;
+        bj = j;
+      }
+    }
+  if (bi == n) return false;
+  const std::vector<PointId> first(loop.begin() + static_cast<long>(bi),
+                                   loop.begin() + static_cast<long>(bj) + 1);
+  std::vector<PointId> second(loop.begin() + static_cast<long>(bj), loop.end());
+  second.insert(second.end(), loop.begin(), loop.begin() + static_cast<long>(bi) + 1);
+  const std::size_t before = out.size();
+  const std::size_t polyBefore = polylines.size();
+  if (fillHole(first, k, out, polylines, branched) &&
+      fillHole(second, k, out, polylines, branched))
+    return true;
+  guard_.remove(std::span<const Triangle>(out).subspan(before));
+  out.resize(before);
+  polylines.resize(polyBefore);
+  return false;
+}
+
+void Sewer::runJob(const Job& job) {
+  std::vector<Triangle> tris;
+  std::vector<std::vector<PointId>> polylines;
+  SewKind kind = job.kind;
+  if (job.kind == SewKind::Seam) {
+    bool branched = false;
+    if (!fillHole(job.loop, job.slice, tris, polylines, branched)) {
+      ++result_.counts.rejectedFills;
+      return;
+    }
+    if (branched) kind = SewKind::Branch;
+  } else if (job.kind == SewKind::Ring) {
+    if (exists(job.loop.front(), job.upper.front())) {
+      ++result_.counts.rejectedFills;
+      return;
+    }
+    std::vector<PointId> lower = job.loop, upper = job.upper;
+    lower.push_back(lower.front());
+    upper.push_back(upper.front());
+    auto tiles = tileChains(
+        cloud_, lower, upper, [this](PointId a, PointId b) { return exists(a, b); },
+        options_.maxOptimalStripCells);
+    if (!tiles || !guard_.tryAdd(*tiles)) {
+      ++result_.counts.rejectedFills;
+      return;
+    }
+    tris = std::move(*tiles);
+    polylines = {job.loop, job.upper};
+  } else {  // Cap
+    auto tiles = earClip(cloud_, job.loop);
+    if (!tiles || !guard_.tryAdd(*tiles)) {
+      ++result_.counts.rejectedFills;
+      return;
+    }
+    tris = std::move(*tiles);
+    polylines = {job.loop};
+  }
+  addStep(kind, job.node, job.patches, job.slice, tris, std::move(polylines), job.widthMm);
+}
+
+void Sewer::runFallback() {
+  // Boundary half-edges of the soup, reversed: the loops the closing triangles must use.
+  std::unordered_set<std::uint64_t> present;
+  auto key = [](PointId a, PointId b) {
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+  };
+  for (const Triangle& t : result_.soup.triangles)
+    for (int e = 0; e < 3; ++e) present.insert(key(t[e], t[(e + 1) % 3]));
+  std::map<PointId, std::vector<PointId>> out;
+  for (const Triangle& t : result_.soup.triangles)
+    for (int e = 0; e < 3; ++e) {
+      const PointId a = t[e], b = t[(e + 1) % 3];
+      if (!present.count(key(b, a))) out[b].push_back(a);
+    }
+  std::vector<std::vector<PointId>> loops;
+  for (auto& [start, targets] : out)
+    while (!targets.empty()) {
+      std::vector<PointId> loop{start};
+      PointId at = targets.back();
+      targets.pop_back();
+      while (at != start && loop.size() <= cloud_.size()) {
+        loop.push_back(at);
+        auto& next = out[at];
+        if (next.empty()) break;
+        const PointId to = next.back();
+        next.pop_back();
+        at = to;
+      }
+      if (at == start) loops.push_back(std::move(loop));
+      else
+        ++result_.counts.openLoops;
+    }
+  for (const std::vector<PointId>& loop : loops) {
+    bool planar = true;
+    for (PointId v : loop) planar = planar && cloud_[v].slice == cloud_[loop[0]].slice;
+    std::optional<std::vector<Triangle>> tiles;
+    bool added = false;
+    if (planar) {
+      tiles = earClip(cloud_, loop);
+      added = tiles && guard_.tryAdd(*tiles);
+    }
+    if (!added && loop.size() <= options_.maxFallbackLoopVertices) {
+      tiles = minAreaTriangulation(cloud_, loop,
+                                   [this](PointId a, PointId b) { return exists(a, b); });
+      added = tiles && guard_.tryAdd(*tiles);
+    }
+    if (!added) {
+      ++result_.counts.openLoops;
+      result_.counts.openLoopVertices += loop.size();
+      continue;
+    }
+    ++result_.counts.fallbackLoops;
+    addStep(SewKind::Fallback, kRootNode, {-1, -1}, planar ? cloud_[loop[0]].slice : -1, *tiles,
+            {loop}, 0.0);
+  }
+}
+
+void Sewer::addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int slice,
+                    const std::vector<Triangle>& triangles,
+                    std::vector<std::vector<PointId>> polylines, double widthMm) {
+  SewStep step;
+  step.kind = kind;
+  step.node = node;
+  step.level = tree_.node(node).level;
+  step.patches = patches;
+  step.slice = slice;
+  step.begin = result_.soup.size();
+  const int id = static_cast<int>(result_.steps.size());
+  for (const Triangle& t : triangles) result_.soup.add(t, static_cast<int>(node), id);
+  step.end = result_.soup.size();
+  step.polylines = std::move(polylines);
+  step.widthMm = widthMm;
+  result_.counts.trianglesByKind[static_cast<std::size_t>(kind)] += triangles.size();
+  ++result_.counts.stepsByKind[static_cast<std::size_t>(kind)];
+  result_.steps.push_back(std::move(step));
+}
+
+SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
+  collectPatches(patchesPerLeaf);
+
+  std::map<int, std::vector<std::uint32_t>> contoursBySlice;
+  for (std::uint32_t c = 0; c < cloud_.contourCount(); ++c)
+    if (cloud_.contourStart[c + 1] > cloud_.contourStart[c])
+      contoursBySlice[cloud_[cloud_.contourStart[c]].slice].push_back(c);
+  // Every slice pair that has contours on either side, including the pair below the first slice
+  // and above the last: there the whole contours are the stack's caps.
+  std::set<int> slabs;
+  for (const auto& [k, cs] : contoursBySlice) {
+    slabs.insert(k - 1);
+    slabs.insert(k);
+  }
+  static const std::vector<std::uint32_t> kNone;
+  for (int k : slabs) {
+    auto lo = contoursBySlice.find(k), hi = contoursBySlice.find(k + 1);
+    planSlab(k, lo == contoursBySlice.end() ? kNone : lo->second,
+             hi == contoursBySlice.end() ? kNone : hi->second);
+  }
+
+  // A contour capped on both sides has no partner on either adjacent slice: a flat sliver with
+  // no volume, left out rather than closed by two coincident caps.
+  std::map<PointId, int> capsPerContour;
+  for (const Job& cap : caps_) ++capsPerContour[cloud_[cap.loop[0]].contour];
+  std::vector<Job> caps;
+  for (Job& cap : caps_) {
+    if (capsPerContour[cloud_[cap.loop[0]].contour] > 1) continue;
+    caps.push_back(std::move(cap));
+  }
+  for (const auto& [c, n] : capsPerContour)
+    if (n > 1) ++result_.counts.flatContours;
+
+  for (NodeId node : tree_.postOrder()) {
+    for (std::size_t p = 0; p < patchTriangles_.size(); ++p) {
+      if (result_.patchLeaf[p] != node) continue;
+      std::vector<Triangle> accepted;
+      for (const Triangle& t : patchTriangles_[p]) {
+        if (guard_.tryAdd(std::span<const Triangle>(&t, 1)))
+          accepted.push_back(t);
+        else
+          ++result_.counts.rejectedFills;
+      }
+      addStep(SewKind::Patch, node, {static_cast<int>(p), -1}, -1, accepted, {}, 0.0);
+    }
+    auto it = jobs_.find(node);
+    if (it == jobs_.end()) continue;
+    std::stable_sort(it->second.begin(), it->second.end(),
+                     [](const Job& a, const Job& b) { return a.widthMm < b.widthMm; });
+    for (const Job& job : it->second) runJob(job);
+  }
+  if (options_.fillCaps)
+    for (const Job& cap : caps) runJob(cap);
+  if (options_.fallback) runFallback();
+
+  if (isMirrored(cloud_.frame))
+    for (Triangle& t : result_.soup.triangles) t = flipped(t);
+  return std::move(result_);
+}
+
+}  // namespace
+
+SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
+                         const std::vector<LeafPatches>& patchesPerLeaf,
+                         const SewingOptions& options) {
+  validate(options);
+  Sewer sewer(cloud, tree, options);
+  return sewer.run(patchesPerLeaf);
+}
+
+}  // namespace fm

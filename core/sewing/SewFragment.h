@@ -1,0 +1,51 @@
+#pragma once
+/// @file SewFragment.h
+/// Hierarchical sewing (paper 2.5): the patches of every leaf cone joined into one closed mesh
+/// per fragment piece, in post-order over the tetra-tree, every step recorded.
+///
+/// Strategy. The paper finds which patch boundaries face each other by projecting them onto the
+/// cone's top cover and testing 2D visibility; that projection folds on concave fragments
+/// (its section 3: femoral condyles). Here the contours already say it: on every slice pair
+/// (k, k + 1), what the patches leave uncovered is a set of holes bounded by contour chains
+/// (the seams, where a contour passes from one patch to the next, with any points no patch used)
+/// and by the patches' end rungs (SlabHoles.h). Each hole is assigned to the lowest tree node
+/// holding all the patches around it and filled there, closest first:
+/// - two chains (one per slice): the one-to-one rule between them (ChainStrip.h): a Seam step;
+/// - more chains (a branching saddle): a bridge edge on one slice between the two branches splits
+///   it into two-chain holes: a Branch step;
+/// - a whole contour no patch touched, facing a whole contour on the adjacent slice: a Ring;
+/// - a whole contour facing nothing (first or last slice, a branch end): a Cap, triangulated in
+///   its plane (EarClipping.h), at the root once the hierarchy is sewn.
+/// Gaps wider than SewingOptions::maxGapMm move up to the root. Whatever stays open (a refused
+/// fill) is closed by the Fallback over its own vertices and counted. Every triangle passes the
+/// manifold guard (HalfEdgeGuard.h): a fill that would break the mesh is refused, not forced.
+#include "core/geometry/PointCloud.h"
+#include "core/patches/Patch.h"
+#include "core/sewing/SewingOptions.h"
+#include "core/sewing/SewingResult.h"
+#include "core/tetratree/TetraTree.h"
+
+#include <vector>
+
+namespace fm {
+
+/// The patches built from the clusters of one leaf cone.
+struct LeafPatches {
+  NodeId leaf = kNoNode;
+  std::vector<Patch> patches;
+};
+
+/// Sews the patches of one fragment piece.
+/// @param[in] cloud           the piece's points (the patches' ids index it)
+/// @param[in] tree            the tetra-tree the patches were built in (built from @p cloud)
+/// @param[in] patchesPerLeaf  patches of each leaf, triangles outward in mm (as buildPatch
+///                            returns them); leaves may be missing or repeated
+/// @param[in] options         validated (InputError otherwise)
+/// @return the soup (outward in mm, vertices = contour points only), the step log, the counts
+/// @throws InputError for invalid options, a leaf id that is not a leaf of @p tree, or a patch
+///         id outside @p cloud
+SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
+                         const std::vector<LeafPatches>& patchesPerLeaf,
+                         const SewingOptions& options = {});
+
+}  // namespace fm

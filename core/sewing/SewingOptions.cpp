@@ -1,0 +1,21 @@
+#include "core/sewing/SewingOptions.h"
+
+#include "core/geometry/Error.h"
+
+#include <cmath>
+#include <string>
+
+namespace fm {
+
+void validate(const SewingOptions& options) {
+  if (!(options.maxGapMm > 0.0) || !std::isfinite(options.maxGapMm))
+    throw InputError("sewing: maxGapMm must be a positive distance in mm, got " +
+                     std::to_string(options.maxGapMm));
+  if (options.maxFallbackLoopVertices < 3)
+    throw InputError("sewing: maxFallbackLoopVertices must be at least 3, got " +
+                     std::to_string(options.maxFallbackLoopVertices));
+  if (options.maxOptimalStripCells < 1)
+    throw InputError("sewing: maxOptimalStripCells must be at least 1");
+}
+
+}  // namespace fm
