@@ -1,5 +1,6 @@
 fragmesh_add_test(test_tetratree
-  SOURCES ExactSignTest.cpp TetraConeTest.cpp TetraTreeTest.cpp LongBoneBalanceTest.cpp
+  SOURCES ExactSignTest.cpp TetraConeTest.cpp TetraFrameTest.cpp TetraTreeTest.cpp
+          LongBoneBalanceTest.cpp
           EuclideanClustersTest.cpp
   LINKS fragmesh::tetratree LABELS unit)
 
