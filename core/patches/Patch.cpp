@@ -167,6 +167,7 @@ void recordLeftovers(const std::vector<SliceRecord>& slices, Patch& patch, Patch
         patch.unsewn.push_back(UnsewnPoint{p, reason});
         if (reason == UnsewnReason::SingleSlice) ++stats.singleSlicePoints;
         if (reason == UnsewnReason::BeyondFinish) ++stats.beyondFinishPoints;
+        if (reason == UnsewnReason::BranchEnd) ++stats.branchEndPoints;
       }
     }
   }
@@ -204,6 +205,7 @@ Patch buildPatch(const PointCloud& cloud, std::span<const PointId> cluster,
   local.nonManifoldEdges = report.nonManifoldEdges;
   local.misorientedEdges = report.misorientedEdges;
   local.boundaryEdges = report.boundaryEdges;
+  local.nonManifoldVertices = report.nonManifoldVertices;
   local.minAngles = report.minAngles;
   if (stats) *stats = local;
   return patch;

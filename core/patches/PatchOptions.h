@@ -24,6 +24,8 @@ struct PatchOptions {
   /// the slice pair and leave holes. It is reported for reclassification (absorbIsolatedRuns).
   /// Points; 0 turns the rule off.
   int isolatedRunMaxPoints = 2;
+
+  bool operator==(const PatchOptions&) const = default;
 };
 
 /// Throws InputError (with the offending value) when an option is out of range.

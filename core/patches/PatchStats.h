@@ -5,6 +5,7 @@
 #include "core/patches/TriangleSetCheck.h"
 
 #include <cstddef>
+#include <string>
 
 namespace fm {
 
@@ -31,19 +32,24 @@ struct PatchStats {
   std::size_t absorbedPoints = 0;      ///< points it moved (filled by the caller)
   std::size_t singleSlicePoints = 0;   ///< points on a slice with no cluster slice next to it
   std::size_t beyondFinishPoints = 0;  ///< points in sewn groups that the finish rule left out
+  std::size_t branchEndPoints = 0;     ///< points of polylines sewn to neither adjacent slice
 
   // The triangle set.
   std::size_t points = 0;  ///< distinct points of the cluster
   std::size_t triangles = 0;
-  std::size_t uncoveredPoints = 0;    ///< points in no triangle (= patch.unsewn.size())
-  std::size_t nonManifoldEdges = 0;   ///< edges in more than two triangles (must be 0)
-  std::size_t misorientedEdges = 0;   ///< directed edges used twice (must be 0)
-  std::size_t boundaryEdges = 0;      ///< edges in one triangle: what the sewing stage closes
-  std::size_t degenerateDropped = 0;  ///< degenerate or duplicate triangles removed (expect 0)
+  std::size_t uncoveredPoints = 0;      ///< points in no triangle (= patch.unsewn.size())
+  std::size_t nonManifoldEdges = 0;     ///< edges in more than two triangles (must be 0)
+  std::size_t misorientedEdges = 0;     ///< directed edges used twice (must be 0)
+  std::size_t boundaryEdges = 0;        ///< edges in one triangle: what the sewing stage closes
+  std::size_t nonManifoldVertices = 0;  ///< vertices with two separate fans (TriangleSetCheck.h)
+  std::size_t degenerateDropped = 0;    ///< degenerate or duplicate triangles removed (expect 0)
   MinAngleHistogram minAngles;
 
   /// Adds @p other's counts (summing clusters into a fragment report).
   void add(const PatchStats& other);
+
+  /// A few human-readable lines (counts and the min-angle histogram) for logs and reports.
+  std::string summary() const;
 };
 
 }  // namespace fm

@@ -10,6 +10,35 @@
 #include <utility>
 
 namespace fm {
+namespace {
+
+/// Number of edge-connected fans among the triangles around each vertex, counted > 1.
+std::size_t countBowties(std::span<const Triangle> triangles) {
+  std::map<PointId, std::vector<std::pair<PointId, PointId>>> around;  // vertex -> opposite edges
+  for (const Triangle& t : triangles) {
+    for (int k = 0; k < 3; ++k) around[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
+  }
+  std::size_t bowties = 0;
+  for (const auto& [vertex, edges] : around) {
+    // Fans = components of the graph on the link vertices whose edges are the opposite edges.
+    std::map<PointId, PointId> parent;
+    auto find = [&](PointId x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const auto& [a, b] : edges) {
+      parent.try_emplace(a, a);
+      parent.try_emplace(b, b);
+      parent[find(a)] = find(b);
+    }
+    std::set<PointId> roots;
+    for (const auto& entry : parent) roots.insert(find(entry.first));
+    if (roots.size() > 1) ++bowties;
+  }
+  return bowties;
+}
+
+}  // namespace
 
 void MinAngleHistogram::add(double minAngleDegrees) {
   const auto bin = static_cast<std::size_t>(std::clamp(minAngleDegrees / 10.0, 0.0, 5.0));
@@ -62,6 +91,7 @@ TriangleSetReport checkTriangles(const PointCloud& cloud, std::span<const Triang
     if (count > 2) ++report.nonManifoldEdges;
     if (count == 1) ++report.boundaryEdges;
   }
+  report.nonManifoldVertices = countBowties(triangles);
   for (const auto& [edge, count] : directed) {
     if (count > 1) ++report.misorientedEdges;
   }

@@ -27,6 +27,8 @@ struct TriangleSetReport {
   std::size_t nonManifoldEdges = 0;     ///< undirected edges used by more than two triangles
   std::size_t misorientedEdges = 0;     ///< directed edges used twice (neighbours disagree)
   std::size_t boundaryEdges = 0;        ///< edges used by exactly one triangle
+  std::size_t nonManifoldVertices = 0;  ///< vertices whose triangles form more than one fan
+                                        ///< (edge-connected around it): "bowties"
   std::size_t duplicateTriangles = 0;   ///< triangles whose vertex set appeared before
   std::size_t degenerateTriangles = 0;  ///< a repeated vertex or zero area
   std::size_t uncoveredPoints = 0;      ///< points of the given set used by no triangle

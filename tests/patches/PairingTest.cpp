@@ -57,6 +57,7 @@ TEST(TwoToTwo, PairAboveTheThresholdIsLeftAsTwoBranchEnds) {
   EXPECT_EQ(patch.branchEnds[1].towardSlice, 0);
   EXPECT_EQ(stats.twoToTwo, 1u);
   EXPECT_EQ(stats.branchEnds, 2u);
+  EXPECT_EQ(stats.branchEndPoints, 32u);
 }
 
 TEST(NToM, ThreeToThreeIsThreeOneToOneStrips) {

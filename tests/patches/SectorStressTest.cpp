@@ -89,17 +89,14 @@ TEST(SectorStress, EveryPatchOfEverySectorIsSound) {
       ASSERT_TRUE(isSoundPatch(cloud, patch, cluster)) << "trial " << trial;
       ASSERT_EQ(stats.nonManifoldEdges, 0u);
       ASSERT_EQ(stats.degenerateDropped, 0u) << "trial " << trial;
+      ASSERT_EQ(stats.beyondFinishPoints + stats.isolatedPoints + stats.singleSlicePoints +
+                    stats.branchEndPoints,
+                stats.uncoveredPoints);  // every unsewn point has exactly one reason
       total.add(stats);
     }
   }
   RecordProperty("uncovered", static_cast<int>(total.uncoveredPoints));
-  std::printf(
-      "points %zu triangles %zu uncovered %zu (beyond finish %zu, branch end via %zu "
-      "sides, isolated %zu, single slice %zu) pairs 1-1 %zu 1-2 %zu 2-2 %zu n-m %zu "
-      "absorbed %zu min angle %.1f\n",
-      total.points, total.triangles, total.uncoveredPoints, total.beyondFinishPoints,
-      total.branchEnds, total.isolatedPoints, total.singleSlicePoints, total.oneToOne,
-      total.oneToTwo, total.twoToTwo, total.nToM, total.absorbedPoints, total.minAngles.minDeg);
+  std::printf("%s", total.summary().c_str());
   EXPECT_LT(total.uncoveredPoints, total.points / 10);
 }
 
