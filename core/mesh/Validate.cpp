@@ -40,15 +40,26 @@ EdgeCounts countEdges(const EdgeTable& table) {
   return c;
 }
 
-std::size_t componentsOf(std::size_t triangleCount, const EdgeTable& table) {
+// Component index (0..n-1, in order of first triangle) of every triangle.
+std::vector<std::size_t> componentLabels(std::size_t triangleCount, const EdgeTable& table) {
   UnionFind uf(triangleCount);
   for (std::size_t g = 0; g < table.edgeCount(); ++g) {
     const auto uses = table.edge(g);
     for (std::size_t k = 1; k < uses.size(); ++k) uf.unite(uses[0].triangle, uses[k].triangle);
   }
-  std::size_t n = 0;
-  for (std::size_t t = 0; t < triangleCount; ++t) n += uf.find(t) == t;
-  return n;
+  std::vector<std::size_t> label(triangleCount), labelOfRoot(triangleCount, triangleCount);
+  std::size_t next = 0;
+  for (std::size_t t = 0; t < triangleCount; ++t) {
+    std::size_t& l = labelOfRoot[uf.find(t)];
+    if (l == triangleCount) l = next++;
+    label[t] = l;
+  }
+  return label;
+}
+
+std::size_t componentsOf(std::size_t triangleCount, const EdgeTable& table) {
+  const std::vector<std::size_t> label = componentLabels(triangleCount, table);
+  return label.empty() ? 0 : *std::max_element(label.begin(), label.end()) + 1;
 }
 
 std::size_t usedVertexCount(std::span<const Triangle> triangles) {
@@ -62,6 +73,33 @@ std::size_t usedVertexCount(std::span<const Triangle> triangles) {
 long eulerOf(std::span<const Triangle> triangles, const EdgeTable& table) {
   return static_cast<long>(usedVertexCount(triangles)) - static_cast<long>(table.edgeCount()) +
          static_cast<long>(triangles.size());
+}
+
+Vec3 centroidOfUsed(std::span<const Vec3> positions, std::span<const Triangle> triangles);
+
+// Components whose own signed volume is not positive (triangles with an id out of range are
+// left out of the sums).
+std::size_t countInvertedComponents(std::span<const Vec3> positions,
+                                    std::span<const Triangle> triangles,
+                                    const std::vector<std::size_t>& label, std::size_t components) {
+  std::vector<Triangle> inRange;
+  std::vector<std::size_t> inRangeLabel;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const Triangle& tri = triangles[t];
+    if (tri[0] < positions.size() && tri[1] < positions.size() && tri[2] < positions.size()) {
+      inRange.push_back(tri);
+      inRangeLabel.push_back(label[t]);
+    }
+  }
+  const Vec3 o = centroidOfUsed(positions, inRange);
+  std::vector<long double> volume(components, 0);
+  for (std::size_t t = 0; t < inRange.size(); ++t) {
+    const Vec3 a = positions[inRange[t][0]] - o, b = positions[inRange[t][1]] - o,
+               c = positions[inRange[t][2]] - o;
+    volume[inRangeLabel[t]] += static_cast<long double>(a.dot(b.cross(c)));
+  }
+  return static_cast<std::size_t>(
+      std::count_if(volume.begin(), volume.end(), [](long double v) { return !(v > 0); }));
 }
 
 Vec3 centroidOfUsed(std::span<const Vec3> positions, std::span<const Triangle> triangles) {
@@ -245,7 +283,9 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
   r.inconsistentEdges = edges.inconsistent;
   r.nonManifoldVertices = countNonManifoldVertices(soup.triangles);
   r.duplicates = countDuplicateTriangles(soup.triangles);
-  r.components = componentsOf(soup.triangles.size(), table);
+  const std::vector<std::size_t> label = componentLabels(soup.triangles.size(), table);
+  r.components = label.empty() ? 0 : *std::max_element(label.begin(), label.end()) + 1;
+  r.invertedComponents = countInvertedComponents(positions, soup.triangles, label, r.components);
   r.euler = eulerOf(soup.triangles, table);
   r.degenerate = countDegenerateTriangles(positions, inRange);
   r.volumeMm3 = signedVolume(positions, inRange);
@@ -257,7 +297,8 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
   }
   r.closed = r.triangles > 0 && r.boundaryEdges == 0;
   r.manifold = r.nonManifoldEdges == 0 && r.nonManifoldVertices == 0;
-  r.outward = r.closed && r.manifold && r.inconsistentEdges == 0 && r.volumeMm3 > 0;
+  r.outward = r.closed && r.manifold && r.inconsistentEdges == 0 && r.invertedComponents == 0 &&
+              r.volumeMm3 > 0;
   return r;
 }
 

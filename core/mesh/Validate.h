@@ -85,7 +85,10 @@ struct ValidateOptions {
 struct MeshReport {
   bool closed = false;    ///< has triangles and no boundary edge
   bool manifold = false;  ///< no non-manifold edge or vertex
-  bool outward = false;   ///< closed, manifold, consistently oriented and volumeMm3 > 0
+  /// Closed, manifold, consistently oriented, and every component encloses a positive volume.
+  /// (A cavity shell facing inward would fail this; FragMesh meshes have none, since inner
+  /// contours are dropped.)
+  bool outward = false;
   std::size_t boundaryEdges = 0;
   std::size_t nonManifoldEdges = 0;
   std::size_t nonManifoldVertices = 0;
@@ -95,6 +98,7 @@ struct MeshReport {
   std::size_t selfIntersections = 0;  ///< 0 when not computed (see selfIntersectionsChecked)
   bool selfIntersectionsChecked = false;
   std::size_t components = 0;
+  std::size_t invertedComponents = 0;  ///< components whose own signed volume is <= 0
   long euler = 0;
   double volumeMm3 = 0;  ///< signed; positive for an outward closed mesh
   double areaMm2 = 0;

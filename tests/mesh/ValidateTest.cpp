@@ -176,6 +176,27 @@ TEST(Validate, ComponentsConnectThroughEdgesOnly) {
   EXPECT_DOUBLE_EQ(72.0, r.volumeMm3);
 }
 
+TEST(Validate, OneInvertedComponentIsNotOutward) {
+  // A large outward tetrahedron and a small inside-out one far away: the total volume is
+  // positive, yet the mesh is not outward.
+  Surface s = tetrahedron();
+  const Surface small = tetrahedron(Vec3(100, 0, 0));
+  for (const Vec3& p : small.points)
+    s.points.push_back(Vec3(100, 0, 0) + (p - Vec3(100, 0, 0)) / 2);
+  for (Triangle t : small.soup.triangles) {
+    for (PointId& v : t) v += 4;
+    std::swap(t[1], t[2]);
+    s.soup.add(t);
+  }
+  const MeshReport r = report(s);
+  EXPECT_EQ(2u, r.components);
+  EXPECT_EQ(1u, r.invertedComponents);
+  EXPECT_DOUBLE_EQ(36.0 - 4.5, r.volumeMm3);
+  EXPECT_TRUE(r.closed);
+  EXPECT_EQ(0u, r.inconsistentEdges);
+  EXPECT_FALSE(r.outward);
+}
+
 TEST(Validate, SkippingSelfIntersectionsSaysSo) {
   const MeshReport r = validate(cube().points, cube().soup, ValidateOptions{false});
   EXPECT_FALSE(r.selfIntersectionsChecked);
