@@ -1,5 +1,7 @@
 #include "core/sewing/ChainStrip.h"
 
+#include <Eigen/Geometry>
+
 #include <cstdint>
 #include <limits>
 

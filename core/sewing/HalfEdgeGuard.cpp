@@ -1,5 +1,6 @@
 #include "core/sewing/HalfEdgeGuard.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace fm {
@@ -13,7 +14,7 @@ bool HalfEdgeGuard::tryAdd(std::span<const Triangle> batch) {
       ok = false;
       break;
     }
-    if (has(t[1], t[0]) && has(t[2], t[1]) && has(t[0], t[2])) {
+    if (triangles_.count(sorted(t)) != 0) {
       ok = false;
       break;
     }
@@ -26,14 +27,24 @@ bool HalfEdgeGuard::tryAdd(std::span<const Triangle> batch) {
     }
     if (!ok) break;
   }
-  if (!ok)
+  if (!ok) {
     for (std::uint64_t k : added) used_.erase(k);
-  return ok;
+    return false;
+  }
+  for (const Triangle& t : batch) triangles_.insert(sorted(t));
+  return true;
 }
 
 void HalfEdgeGuard::remove(std::span<const Triangle> batch) {
-  for (const Triangle& t : batch)
+  for (const Triangle& t : batch) {
     for (int e = 0; e < 3; ++e) used_.erase(key(t[e], t[(e + 1) % 3]));
+    triangles_.erase(sorted(t));
+  }
+}
+
+Triangle HalfEdgeGuard::sorted(Triangle t) {
+  std::sort(t.begin(), t.end());
+  return t;
 }
 
 }  // namespace fm

@@ -21,7 +21,8 @@ class HalfEdgeGuard {
   /// True when the undirected edge {a, b} is used in either direction.
   bool hasEdge(PointId a, PointId b) const { return has(a, b) || has(b, a); }
   /// Accepts the whole batch (returns true) or nothing (returns false). A triangle repeating a
-  /// vertex, or whose reverse is already fully present (a flat double cover), is refused.
+  /// vertex, or over the same three vertices as an accepted one (a flat double cover), is
+  /// refused.
   bool tryAdd(std::span<const Triangle> batch);
   /// Removes accepted triangles (undo).
   void remove(std::span<const Triangle> batch);
@@ -30,7 +31,15 @@ class HalfEdgeGuard {
   static std::uint64_t key(PointId a, PointId b) {
     return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
   }
+  struct TripleHash {
+    std::size_t operator()(const Triangle& t) const {
+      return std::hash<std::uint64_t>()((static_cast<std::uint64_t>(t[0]) * 0x9E3779B97F4A7C15ull) ^
+                                        (static_cast<std::uint64_t>(t[1]) << 21) ^ t[2]);
+    }
+  };
+  static Triangle sorted(Triangle t);
   std::unordered_set<std::uint64_t> used_;
+  std::unordered_set<Triangle, TripleHash> triangles_;  ///< vertex sets, sorted
 };
 
 }  // namespace fm

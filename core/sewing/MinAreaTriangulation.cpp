@@ -2,6 +2,8 @@
 
 #include "core/mesh/Predicates.h"
 
+#include <Eigen/Geometry>
+
 #include <cstdint>
 #include <limits>
 

@@ -8,6 +8,8 @@
 #include "core/sewing/SlabHoles.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <optional>
@@ -242,6 +244,13 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     const std::vector<PointId>& lower = runs[firstLower ? 0 : 1];
     std::vector<PointId> upper(runs[firstLower ? 1 : 0].rbegin(), runs[firstLower ? 1 : 0].rend());
     auto tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells);
+    if (std::getenv("FM_SEW_DEBUG")) {
+      std::fprintf(stderr, "  tiles %d\n", tiles ? 1 : 0);
+      if (tiles)
+        for (const Triangle& t : *tiles)
+          std::fprintf(stderr, "  tri %u %u %u has %d %d %d\n", t[0], t[1], t[2], guard_.has(t[0], t[1]),
+                       guard_.has(t[1], t[2]), guard_.has(t[2], t[0]));
+    }
     if (!tiles || !guard_.tryAdd(*tiles)) return false;
     out.insert(out.end(), tiles->begin(), tiles->end());
     polylines.push_back(lower);
@@ -296,12 +305,18 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
 }
 
 void Sewer::runJob(const Job& job) {
+  if (std::getenv("FM_SEW_DEBUG")) {
+    std::fprintf(stderr, "job kind %s node %u slice %d loop %zu:", toString(job.kind), job.node, job.slice, job.loop.size());
+    for (PointId v : job.loop) std::fprintf(stderr, " %u(%d)", v, cloud_[v].slice);
+    std::fprintf(stderr, "\n");
+  }
   std::vector<Triangle> tris;
   std::vector<std::vector<PointId>> polylines;
   SewKind kind = job.kind;
   if (job.kind == SewKind::Seam) {
     bool branched = false;
     if (!fillHole(job.loop, job.slice, tris, polylines, branched)) {
+      if (std::getenv("FM_SEW_DEBUG")) std::fprintf(stderr, "  REJECTED\n");
       ++result_.counts.rejectedFills;
       return;
     }
@@ -325,6 +340,7 @@ void Sewer::runJob(const Job& job) {
     polylines = {job.loop, job.upper};
   } else {  // Cap
     auto tiles = earClip(cloud_, job.loop);
+    if (std::getenv("FM_SEW_DEBUG")) std::fprintf(stderr, "  cap tiles %d\n", tiles ? 1 : 0);
     if (!tiles || !guard_.tryAdd(*tiles)) {
       ++result_.counts.rejectedFills;
       return;

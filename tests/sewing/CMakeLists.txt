@@ -1,0 +1,3 @@
+fragmesh_add_test(test_sewing
+  SOURCES ContourStacks.cpp TriangulationTest.cpp MeshFragmentTest.cpp
+  LINKS fragmesh::sewing fragmesh::mesh LABELS unit)
