@@ -18,7 +18,8 @@ namespace fm {
 ///   before the other (the other's first point is nearer a later point in the first half of it),
 ///   the zip starts there and the overhang is fanned back within the finish limit;
 /// - closed to open (either way): the loop is cut at its point nearest the open polyline's first
-///   point and sewn round to that point again, so the whole loop is used;
+///   point and sewn round to that point again, so the loop can be used whole (the part of it
+///   facing no part of the open polyline stays boundary, one contiguous run);
 /// - closed to closed: both loops are cut at their closest pair of points and every point is
 ///   sewn (a closed ring, no finish limit).
 /// Points the finish rule cannot reach stay unused (patch boundary). The finish limit is

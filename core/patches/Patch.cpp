@@ -69,6 +69,35 @@ void countCase(std::size_t nLower, std::size_t nUpper, PatchStats& stats) {
   }
 }
 
+/// Sews one star of a slice pair and marks its polylines as sewn toward each other.
+std::vector<Triangle> sewStar(const PointCloud& cloud, const Star& star, SliceRecord& lower,
+                              SliceRecord& upper, const std::vector<Polyline>& lowerLines,
+                              const std::vector<Polyline>& upperLines, const PatchOptions& options,
+                              PatchStats& stats) {
+  const bool down = star.centreIsLower;
+  SliceRecord& centreSlice = down ? lower : upper;
+  SliceRecord& leafSlice = down ? upper : lower;
+  const Polyline& centre = (down ? lowerLines : upperLines)[star.centre];
+  LineRecord& centreRecord = centreSlice.lines[centreSlice.eligible[star.centre]];
+  (down ? centreRecord.sewnAbove : centreRecord.sewnBelow) = true;
+  bool closed = centre.closed;
+  std::vector<const Polyline*> leaves;
+  for (std::size_t l : star.leaves) {
+    leaves.push_back(&(down ? upperLines : lowerLines)[l]);
+    closed = closed || leaves.back()->closed;
+    LineRecord& leaf = leafSlice.lines[leafSlice.eligible[l]];
+    (down ? leaf.sewnBelow : leaf.sewnAbove) = true;
+  }
+  if (closed) ++stats.closedLoopStrips;
+  if (leaves.size() > 1) {
+    ++stats.oneToManyStars;
+    return sewOneToMany(cloud, centre, down, leaves, options);
+  }
+  ++stats.oneToOneStrips;
+  return down ? sewOneToOne(cloud, centre, *leaves[0], options)
+              : sewOneToOne(cloud, *leaves[0], centre, options);
+}
+
 /// Pairs and sews the eligible polylines of slices `lower` and `lower + 1`.
 void sewSlicePair(const PointCloud& cloud, SliceRecord& lower, SliceRecord& upper,
                   const PatchOptions& options, std::vector<Triangle>& out, PatchStats& stats) {
@@ -77,36 +106,9 @@ void sewSlicePair(const PointCloud& cloud, SliceRecord& lower, SliceRecord& uppe
   std::vector<Polyline> lowerLines, upperLines;
   for (std::size_t e : lower.eligible) lowerLines.push_back(lower.lines[e].line);
   for (std::size_t e : upper.eligible) upperLines.push_back(upper.lines[e].line);
-  const Pairing pairing = pairPolylines(cloud, lowerLines, upperLines, options);
-
-  for (const Star& star : pairing.stars) {
-    const std::vector<Polyline>& centreLines = star.centreIsLower ? lowerLines : upperLines;
-    const std::vector<Polyline>& leafLines = star.centreIsLower ? upperLines : lowerLines;
-    SliceRecord& centreSlice = star.centreIsLower ? lower : upper;
-    SliceRecord& leafSlice = star.centreIsLower ? upper : lower;
-    const Polyline& centre = centreLines[star.centre];
-    bool closed = centre.closed;
-    std::vector<const Polyline*> leaves;
-    for (std::size_t l : star.leaves) {
-      leaves.push_back(&leafLines[l]);
-      closed = closed || leafLines[l].closed;
-      LineRecord& leaf = leafSlice.lines[leafSlice.eligible[l]];
-      (star.centreIsLower ? leaf.sewnBelow : leaf.sewnAbove) = true;
-    }
-    LineRecord& centreRecord = centreSlice.lines[centreSlice.eligible[star.centre]];
-    (star.centreIsLower ? centreRecord.sewnAbove : centreRecord.sewnBelow) = true;
-
-    std::vector<Triangle> strip;
-    if (leaves.size() == 1) {
-      const Polyline& a = star.centreIsLower ? centre : *leaves[0];
-      const Polyline& b = star.centreIsLower ? *leaves[0] : centre;
-      strip = sewOneToOne(cloud, a, b, options);
-      ++stats.oneToOneStrips;
-    } else {
-      strip = sewOneToMany(cloud, centre, star.centreIsLower, leaves, options);
-      ++stats.oneToManyStars;
-    }
-    if (closed) ++stats.closedLoopStrips;
+  for (const Star& star : pairPolylines(cloud, lowerLines, upperLines, options).stars) {
+    const std::vector<Triangle> strip =
+        sewStar(cloud, star, lower, upper, lowerLines, upperLines, options, stats);
     out.insert(out.end(), strip.begin(), strip.end());
   }
 }

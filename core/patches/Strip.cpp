@@ -62,7 +62,8 @@ class StripBuilder {
     }
   }
 
-  /// Whether the tail fan over side `centreSide` may take point `next` with apex `apex`.
+  /// Whether the tail fan may take point `next` (on the lower slice when nextIsLower) into a
+  /// triangle with `apex`, the used-up side's last point.
   bool keepFanning(PointId apex, PointId next, bool nextIsLower) const {
     if (plan_.fanAll) return true;
     const double dist = d(apex, next);
