@@ -5,12 +5,12 @@
 namespace fm {
 namespace {
 
-/// Twice the signed area of the polygon in grid coordinates; only its sign is used.
-double signedArea2(const PointCloud& cloud, std::span<const PointId> loop) {
+/// Twice the signed area of the projected polygon; only its sign is used.
+double signedArea2(const std::vector<Vec2>& q) {
   double s = 0.0;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Vec2& a = cloud[loop[i]].grid;
-    const Vec2& b = cloud[loop[(i + 1) % loop.size()]].grid;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const Vec2& a = q[i];
+    const Vec2& b = q[(i + 1) % q.size()];
     s += a.x() * b.y() - a.y() * b.x();
   }
   return s;
@@ -18,8 +18,7 @@ double signedArea2(const PointCloud& cloud, std::span<const PointId> loop) {
 
 /// p inside or on the closed triangle (a, b, c) of orientation sign s.
 bool inClosedTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c, int s) {
-  return orient2d(a, b, p) * s >= 0 && orient2d(b, c, p) * s >= 0 &&
-         orient2d(c, a, p) * s >= 0;
+  return orient2d(a, b, p) * s >= 0 && orient2d(b, c, p) * s >= 0 && orient2d(c, a, p) * s >= 0;
 }
 
 }  // namespace
@@ -28,7 +27,20 @@ std::optional<std::vector<Triangle>> earClip(const PointCloud& cloud,
                                              std::span<const PointId> loop) {
   const std::size_t n = loop.size();
   if (n < 3) return std::nullopt;
-  const double a2 = signedArea2(cloud, loop);
+  // The mm positions dropped onto the coordinate plane closest to the slice plane: the very
+  // numbers the self-intersection validator tests, so a sliver ear between nearly collinear
+  // points can never overlap its neighbour there (on an axis-aligned grid the slice plane is
+  // exactly such a plane).
+  const Vec3 normal = cloud.frame.sliceNormal().cwiseAbs();
+  int axis = 0;
+  normal.maxCoeff(&axis);
+  std::vector<Vec2> q;
+  q.reserve(n);
+  for (PointId v : loop) {
+    const Vec3& p = cloud[v].position;
+    q.emplace_back(p[(axis + 1) % 3], p[(axis + 2) % 3]);
+  }
+  const double a2 = signedArea2(q);
   if (a2 == 0.0) return std::nullopt;
   const int s = a2 > 0 ? 1 : -1;
 
@@ -38,7 +50,7 @@ std::optional<std::vector<Triangle>> earClip(const PointCloud& cloud,
     prev[i] = (i + n - 1) % n;
     next[i] = (i + 1) % n;
   }
-  auto g = [&](std::size_t i) -> const Vec2& { return cloud[loop[i]].grid; };
+  auto g = [&](std::size_t i) -> const Vec2& { return q[i]; };
   auto convex = [&](std::size_t i) { return orient2d(g(prev[i]), g(i), g(next[i])) == s; };
   auto isEar = [&](std::size_t i) {
     if (!convex(i)) return false;

@@ -1,8 +1,8 @@
 #pragma once
 /// @file EarClipping.h
 /// Caps: a contour polygon triangulated in its own slice plane over its own vertices (no new
-/// vertices), on the exact (i, j) grid coordinates with exact orientation tests, so the
-/// collinear runs marching squares produces never yield zero-area triangles.
+/// vertices), with exact orientation tests, so the collinear runs marching squares produces never
+/// yield zero-area triangles.
 #include "core/geometry/PointCloud.h"
 #include "core/mesh/TriangleSoup.h"
 
@@ -13,9 +13,10 @@
 namespace fm {
 
 /// Ear clipping of the simple polygon @p loop (ids of points on one slice; the last connects to
-/// the first), using cloud[id].grid. Triangles keep the loop's orientation: each is
-/// (prev, ear, next) in loop order, so a counter-clockwise loop gives triangles facing +k in
-/// index space and a clockwise one triangles facing -k. Either orientation is accepted.
+/// the first), on the mm positions projected along the coordinate axis nearest the slice normal
+/// (the coordinates the validators see). Triangles keep the loop's orientation: each is
+/// (prev, ear, next) in loop order, so a loop counter-clockwise in (i, j) gives triangles facing
+/// +k in index space and a clockwise one triangles facing -k. Either orientation is accepted.
 /// An ear must be strictly convex and hold no other loop vertex inside or on its boundary.
 /// @return n - 2 triangles, or nullopt when no ear can be found (a non-simple or zero-area loop)
 std::optional<std::vector<Triangle>> earClip(const PointCloud& cloud,

@@ -27,7 +27,9 @@ FragmentMesh meshFragment(const PointCloud& cloud, const MeshingOptions& options
     }
   }
   const AbsorbResult absorbed =
-      absorbIsolatedRuns(cloud, clusters, options.patch.isolatedRunMaxPoints);
+      options.reclassifyIsolatedRuns
+          ? absorbIsolatedRuns(cloud, clusters, options.patch.isolatedRunMaxPoints)
+          : AbsorbResult{};
 
   std::vector<LeafPatches> patches;
   for (std::size_t c = 0; c < clusters.size(); ++c) {

@@ -20,6 +20,10 @@ struct MeshingOptions {
   /// Cluster threshold; unset: clusterOptionsFor(cloud.frame), scaled to the scan.
   std::optional<ClusterOptions> cluster;
   PatchOptions patch;
+  /// Move isolated runs into their contour neighbours' cluster before building patches (paper
+  /// section 3, "reclassifying the points"); false leaves them to the sewing stage, whose seam
+  /// chains take unsewn points in their stride.
+  bool reclassifyIsolatedRuns = true;
   SewingOptions sewing;
 };
 

@@ -8,8 +8,6 @@
 #include "core/sewing/SlabHoles.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <map>
 #include <optional>
@@ -49,9 +47,9 @@ struct Job {
   SewKind kind = SewKind::Seam;
   NodeId node = kRootNode;
   double widthMm = 0.0;
-  int slice = 0;                  ///< lower slice of the pair; a cap's own slice
-  std::vector<PointId> loop;      ///< the hole (seam, cap) or the lower contour (ring)
-  std::vector<PointId> upper;     ///< ring: the upper contour, forward
+  int slice = 0;               ///< lower slice of the pair; a cap's own slice
+  std::vector<PointId> loop;   ///< the hole (seam, cap) or the lower contour (ring)
+  std::vector<PointId> upper;  ///< ring: the upper contour, forward
   std::array<int, 2> patches{-1, -1};
 };
 
@@ -180,8 +178,7 @@ void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
       job.widthMm = std::max(job.widthMm, distanceMm(cloud_, r.front(), r.back()));
     job.node = hole.patches.empty() ? kRootNode : result_.patchLeaf[hole.patches.front()];
     for (int p : hole.patches) job.node = commonAncestor(tree_, job.node, result_.patchLeaf[p]);
-    for (std::size_t i = 0; i < 2 && i < hole.patches.size(); ++i)
-      job.patches[i] = hole.patches[i];
+    for (std::size_t i = 0; i < 2 && i < hole.patches.size(); ++i) job.patches[i] = hole.patches[i];
     if (job.widthMm > options_.maxGapMm && job.node != kRootNode) {
       job.node = kRootNode;
       ++result_.counts.deferredGaps;
@@ -244,13 +241,6 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     const std::vector<PointId>& lower = runs[firstLower ? 0 : 1];
     std::vector<PointId> upper(runs[firstLower ? 1 : 0].rbegin(), runs[firstLower ? 1 : 0].rend());
     auto tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells);
-    if (std::getenv("FM_SEW_DEBUG")) {
-      std::fprintf(stderr, "  tiles %d\n", tiles ? 1 : 0);
-      if (tiles)
-        for (const Triangle& t : *tiles)
-          std::fprintf(stderr, "  tri %u %u %u has %d %d %d\n", t[0], t[1], t[2], guard_.has(t[0], t[1]),
-                       guard_.has(t[1], t[2]), guard_.has(t[2], t[0]));
-    }
     if (!tiles || !guard_.tryAdd(*tiles)) return false;
     out.insert(out.end(), tiles->begin(), tiles->end());
     polylines.push_back(lower);
@@ -295,8 +285,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   second.insert(second.end(), loop.begin(), loop.begin() + static_cast<long>(bi) + 1);
   const std::size_t before = out.size();
   const std::size_t polyBefore = polylines.size();
-  if (fillHole(first, k, out, polylines, branched) &&
-      fillHole(second, k, out, polylines, branched))
+  if (fillHole(first, k, out, polylines, branched) && fillHole(second, k, out, polylines, branched))
     return true;
   guard_.remove(std::span<const Triangle>(out).subspan(before));
   out.resize(before);
@@ -305,18 +294,12 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
 }
 
 void Sewer::runJob(const Job& job) {
-  if (std::getenv("FM_SEW_DEBUG")) {
-    std::fprintf(stderr, "job kind %s node %u slice %d loop %zu:", toString(job.kind), job.node, job.slice, job.loop.size());
-    for (PointId v : job.loop) std::fprintf(stderr, " %u(%d)", v, cloud_[v].slice);
-    std::fprintf(stderr, "\n");
-  }
   std::vector<Triangle> tris;
   std::vector<std::vector<PointId>> polylines;
   SewKind kind = job.kind;
   if (job.kind == SewKind::Seam) {
     bool branched = false;
     if (!fillHole(job.loop, job.slice, tris, polylines, branched)) {
-      if (std::getenv("FM_SEW_DEBUG")) std::fprintf(stderr, "  REJECTED\n");
       ++result_.counts.rejectedFills;
       return;
     }
@@ -340,7 +323,6 @@ void Sewer::runJob(const Job& job) {
     polylines = {job.loop, job.upper};
   } else {  // Cap
     auto tiles = earClip(cloud_, job.loop);
-    if (std::getenv("FM_SEW_DEBUG")) std::fprintf(stderr, "  cap tiles %d\n", tiles ? 1 : 0);
     if (!tiles || !guard_.tryAdd(*tiles)) {
       ++result_.counts.rejectedFills;
       return;
@@ -379,7 +361,8 @@ void Sewer::runFallback() {
         next.pop_back();
         at = to;
       }
-      if (at == start) loops.push_back(std::move(loop));
+      if (at == start)
+        loops.push_back(std::move(loop));
       else
         ++result_.counts.openLoops;
     }
@@ -393,8 +376,8 @@ void Sewer::runFallback() {
       added = tiles && guard_.tryAdd(*tiles);
     }
     if (!added && loop.size() <= options_.maxFallbackLoopVertices) {
-      tiles = minAreaTriangulation(cloud_, loop,
-                                   [this](PointId a, PointId b) { return exists(a, b); });
+      tiles =
+          minAreaTriangulation(cloud_, loop, [this](PointId a, PointId b) { return exists(a, b); });
       added = tiles && guard_.tryAdd(*tiles);
     }
     if (!added) {

@@ -30,12 +30,12 @@ const char* toString(SewKind kind);
 /// One recorded step.
 struct SewStep {
   SewKind kind = SewKind::Seam;
-  int level = 0;              ///< tetra-tree level of `node` (0 the root)
-  NodeId node = kRootNode;    ///< the node at which the step ran (post-order)
+  int level = 0;                       ///< tetra-tree level of `node` (0 the root)
+  NodeId node = kRootNode;             ///< the node at which the step ran (post-order)
   std::array<int, 2> patches{-1, -1};  ///< patches joined (index in SewingResult::patchLeaf),
                                        ///< -1 where none (caps, fallback)
-  int slice = -1;             ///< lower slice k of the slice pair (k, k + 1), or the cap's slice
-  std::size_t begin = 0;      ///< triangles added: soup.triangles[begin, end)
+  int slice = -1;         ///< lower slice k of the slice pair (k, k + 1), or the cap's slice
+  std::size_t begin = 0;  ///< triangles added: soup.triangles[begin, end)
   std::size_t end = 0;
   /// Boundary polylines used, contour (counter-clockwise) order: for a seam the chain on slice k
   /// then the chain on slice k + 1; for a cap or a fallback loop the loop itself.

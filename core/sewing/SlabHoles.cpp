@@ -55,8 +55,8 @@ std::vector<SlabHole> findSlabHoles(const PointCloud& cloud, int lowerSlice,
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (int e = 0; e < 3; ++e) {
       const PointId x = triangles[t][e], y = triangles[t][(e + 1) % 3];
-      const bool contourEdge = cloud[x].slice == cloud[y].slice &&
-                               (cloud[x].next == y || cloud[y].next == x);
+      const bool contourEdge =
+          cloud[x].slice == cloud[y].slice && (cloud[x].next == y || cloud[y].next == x);
       if (!contourEdge && !has(y, x)) addMissing(y, x, owner[t]);
     }
 
@@ -107,8 +107,7 @@ std::vector<SlabHole> findSlabHoles(const PointCloud& cloud, int lowerSlice,
         at = e.to;
       }
       std::sort(hole.patches.begin(), hole.patches.end());
-      hole.patches.erase(std::unique(hole.patches.begin(), hole.patches.end()),
-                         hole.patches.end());
+      hole.patches.erase(std::unique(hole.patches.begin(), hole.patches.end()), hole.patches.end());
       holes.push_back(std::move(hole));
     }
   return holes;

@@ -56,8 +56,12 @@ PointCloud makeStackCloud(const std::vector<MmLoop>& loops, const Vec3& spacing,
   return makePointCloud(fragment);
 }
 
-Stack cylinder() { return cylinderIn(false); }
-Stack mirroredCylinder() { return cylinderIn(true); }
+Stack cylinder() {
+  return cylinderIn(false);
+}
+Stack mirroredCylinder() {
+  return cylinderIn(true);
+}
 
 Stack sphere() {
   const double R = 20, dz = 1.5;
@@ -131,14 +135,13 @@ Stack cShape() {
 Stack shiftedCylinder() {
   // A translated circle joins its neighbours by sheared prisms: Cavalieri keeps the volume.
   std::vector<MmLoop> loops;
-  for (int k = 0; k < 20; ++k)
-    loops.push_back({k, circleMm({k == 10 ? 4.0 : 0.0, 0}, 15, 1.0)});
+  for (int k = 0; k < 20; ++k) loops.push_back({k, circleMm({k == 10 ? 4.0 : 0.0, 0}, 15, 1.0)});
   return {"shifted cylinder", makeStackCloud(loops, {0.7, 0.7, 1.5}), kPi * 225 * 19 * 1.5};
 }
 
 std::vector<Stack> allStacks() {
-  return {cylinder(), sphere(), ellipsoid(), torus(), cShape(), shiftedCylinder(),
-          mirroredCylinder()};
+  return {cylinder(), sphere(),          ellipsoid(),       torus(),
+          cShape(),   shiftedCylinder(), mirroredCylinder()};
 }
 
 }  // namespace fm::test

@@ -26,13 +26,13 @@ struct Stack {
 PointCloud makeStackCloud(const std::vector<MmLoop>& loops, const Vec3& spacing,
                           bool mirrored = false);
 
-Stack cylinder();            ///< r 15 mm, 25 slices of 1.5 mm
-Stack sphere();              ///< R 20 mm
-Stack ellipsoid();           ///< semi-axes 25, 15, 20 mm
-Stack torus();               ///< standing ring: one contour splits into two and merges again
-Stack cShape();              ///< a C-shaped (condyle-like, concave) cross-section, extruded
-Stack shiftedCylinder();     ///< a cylinder with one slice shifted sideways by 4 mm
-Stack mirroredCylinder();    ///< the cylinder in a frame whose k axis is flipped
+Stack cylinder();          ///< r 15 mm, 25 slices of 1.5 mm
+Stack sphere();            ///< R 20 mm
+Stack ellipsoid();         ///< semi-axes 25, 15, 20 mm
+Stack torus();             ///< standing ring: one contour splits into two and merges again
+Stack cShape();            ///< a C-shaped (condyle-like, concave) cross-section, extruded
+Stack shiftedCylinder();   ///< a cylinder with one slice shifted sideways by 4 mm
+Stack mirroredCylinder();  ///< the cylinder in a frame whose k axis is flipped
 
 std::vector<Stack> allStacks();
 

@@ -27,9 +27,9 @@ void expectValid(const test::Stack& stack, const FragmentMesh& mesh, long euler)
             << mesh.leaves << ", patches " << mesh.clusters << ", triangles " << r.triangles
             << " (patch " << c.triangles(SewKind::Patch) << ", seam " << c.triangles(SewKind::Seam)
             << ", branch " << c.triangles(SewKind::Branch) << ", ring "
-            << c.triangles(SewKind::Ring) << ", cap " << c.triangles(SewKind::Cap)
-            << ", fallback " << c.triangles(SewKind::Fallback) << "), closed " << r.closed
-            << ", manifold " << r.manifold << ", outward " << r.outward << ", self-intersections "
+            << c.triangles(SewKind::Ring) << ", cap " << c.triangles(SewKind::Cap) << ", fallback "
+            << c.triangles(SewKind::Fallback) << "), closed " << r.closed << ", manifold "
+            << r.manifold << ", outward " << r.outward << ", self-intersections "
             << r.selfIntersections << ", components " << r.components << ", euler " << r.euler
             << ", volume error " << 100 * volumeError << " %, fallback loops " << c.fallbackLoops
             << ", open loops " << c.openLoops << ", rejected fills " << c.rejectedFills
@@ -37,8 +37,8 @@ void expectValid(const test::Stack& stack, const FragmentMesh& mesh, long euler)
             << mesh.patchStats.isolatedRuns << ", absorbed runs " << mesh.patchStats.absorbedRuns
             << "\n";
   EXPECT_TRUE(r.closed) << r.boundaryEdges << " boundary edges";
-  EXPECT_TRUE(r.manifold) << r.nonManifoldEdges << " non-manifold edges, "
-                          << r.nonManifoldVertices << " non-manifold vertices";
+  EXPECT_TRUE(r.manifold) << r.nonManifoldEdges << " non-manifold edges, " << r.nonManifoldVertices
+                          << " non-manifold vertices";
   EXPECT_TRUE(r.outward) << r.inconsistentEdges << " inconsistent edges, volume " << r.volumeMm3;
   EXPECT_EQ(0u, r.degenerate);
   EXPECT_EQ(0u, r.duplicates);

@@ -48,8 +48,8 @@ TEST(EarClip, SquareWithCollinearPointsKeepsOrientationAndArea) {
 }
 
 TEST(EarClip, ConcaveCShapeIsTiledWithoutOverlap) {
-  const PointCloud cloud = oneLoop(
-      {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}});  // a "C", area 7
+  const PointCloud cloud =
+      oneLoop({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}});  // a "C", area 7
   const auto tris = earClip(cloud, ids(8));
   ASSERT_TRUE(tris);
   EXPECT_EQ(6u, tris->size());
@@ -84,8 +84,9 @@ TEST(MinArea, QuadPicksTheShorterDiagonalOfAFoldedQuad) {
   const auto forbid02 = minAreaTriangulation(
       cloud, ids(4), [](PointId a, PointId b) { return (a == 0 && b == 2) || (a == 2 && b == 0); });
   ASSERT_TRUE(forbid02);
-  for (const Triangle& t : *forbid02) EXPECT_TRUE(std::find(t.begin(), t.end(), 1) != t.end() &&
-                                                  std::find(t.begin(), t.end(), 3) != t.end());
+  for (const Triangle& t : *forbid02)
+    EXPECT_TRUE(std::find(t.begin(), t.end(), 1) != t.end() &&
+                std::find(t.begin(), t.end(), 3) != t.end());
   EXPECT_FALSE(minAreaTriangulation(cloud, ids(4), [](PointId, PointId) { return true; }));
 }
 
