@@ -1,15 +1,21 @@
 #include "core/mesh/Predicates.h"
 
+#include <cassert>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 namespace fm {
 namespace {
 
 // Floating-point expansions (Shewchuk 1997): a value is held exactly as a sum of non-overlapping
-// doubles in increasing magnitude; its sign is the sign of the last (largest) component.
-using Expansion = std::vector<double>;
+// doubles in increasing magnitude; its sign is the sign of the last (largest) component. Fixed
+// capacity on the stack: the exact path runs for every coplanar pair of a flat cap, so it must
+// not allocate. 196 terms bound the 3x3 determinant of two-term differences.
+struct Expansion {
+  static constexpr int kCapacity = 196;
+  double v[kCapacity];  // only v[0, n) is ever read
+  int n = 0;
+};
 
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon() / 2;  // 2^-53
 constexpr double kOrient3dBound = (7.0 + 56.0 * kEpsilon) * kEpsilon;
@@ -28,56 +34,76 @@ void twoProduct(double a, double b, double& x, double& y) {
   y = std::fma(a, b, -x);
 }
 
-Expansion grow(const Expansion& e, double b) {
-  Expansion h;
-  h.reserve(e.size() + 1);
+// e += b. In place is safe: the k-th output term depends only on input terms 0..k.
+void grow(Expansion& e, double b) {
   double q = b;
-  for (double ei : e) {
+  int k = 0;
+  for (int i = 0; i < e.n; ++i) {
     double sum = 0, err = 0;
-    twoSum(q, ei, sum, err);
-    if (err != 0) h.push_back(err);
+    twoSum(q, e.v[i], sum, err);
+    if (err != 0) e.v[k++] = err;
     q = sum;
   }
-  if (q != 0 || h.empty()) h.push_back(q);
-  return h;
+  if (q != 0 || k == 0) e.v[k++] = q;
+  assert(k <= Expansion::kCapacity);
+  e.n = k;
 }
 
-Expansion add(Expansion e, const Expansion& f) {
-  for (double fi : f) e = grow(e, fi);
-  return e;
+// h += f
+void addTo(Expansion& h, const Expansion& f) {
+  for (int i = 0; i < f.n; ++i) grow(h, f.v[i]);
 }
 
-Expansion negate(Expansion e) {
-  for (double& x : e) x = -x;
-  return e;
+void negate(Expansion& e) {
+  for (int i = 0; i < e.n; ++i) e.v[i] = -e.v[i];
 }
 
-Expansion scale(const Expansion& e, double b) {
-  Expansion h{0.0};
-  for (double ei : e) {
+// h = e * b
+void scale(const Expansion& e, double b, Expansion& h) {
+  h.n = 0;
+  for (int i = 0; i < e.n; ++i) {
     double x = 0, y = 0;
-    twoProduct(ei, b, x, y);
-    h = grow(grow(h, y), x);
+    twoProduct(e.v[i], b, x, y);
+    grow(h, y);
+    grow(h, x);
   }
-  return h;
+  if (h.n == 0) grow(h, 0.0);
 }
 
-Expansion multiply(const Expansion& e, const Expansion& f) {
-  Expansion h{0.0};
-  for (double fi : f) h = add(h, scale(e, fi));
-  return h;
+// h = e * f
+void multiply(const Expansion& e, const Expansion& f, Expansion& h) {
+  h.n = 0;
+  Expansion partial;
+  for (int i = 0; i < f.n; ++i) {
+    scale(e, f.v[i], partial);
+    addTo(h, partial);
+  }
+  if (h.n == 0) grow(h, 0.0);
 }
 
-Expansion difference(double a, double b) {
+// h = a - b
+void difference(double a, double b, Expansion& h) {
   double x = 0, y = 0;
   twoSum(a, -b, x, y);
-  return grow(Expansion{y}, x);
+  h.n = 0;
+  grow(h, y);
+  grow(h, x);
+}
+
+// h = e * f - g * k
+void crossTerm(const Expansion& e, const Expansion& f, const Expansion& g, const Expansion& k,
+               Expansion& h) {
+  Expansion right;
+  multiply(e, f, h);
+  multiply(g, k, right);
+  negate(right);
+  addTo(h, right);
 }
 
 int sign(const Expansion& e) {
-  for (auto it = e.rbegin(); it != e.rend(); ++it) {
-    if (*it > 0) return 1;
-    if (*it < 0) return -1;
+  for (int i = e.n - 1; i >= 0; --i) {
+    if (e.v[i] > 0) return 1;
+    if (e.v[i] < 0) return -1;
   }
   return 0;
 }
@@ -88,16 +114,31 @@ int sign(double v) {
 
 // det [a - d; b - d; c - d], exactly.
 int orient3dExact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Expansion adx = difference(a.x(), d.x()), ady = difference(a.y(), d.y()),
-                  adz = difference(a.z(), d.z());
-  const Expansion bdx = difference(b.x(), d.x()), bdy = difference(b.y(), d.y()),
-                  bdz = difference(b.z(), d.z());
-  const Expansion cdx = difference(c.x(), d.x()), cdy = difference(c.y(), d.y()),
-                  cdz = difference(c.z(), d.z());
-  const Expansion m1 = add(multiply(bdx, cdy), negate(multiply(cdx, bdy)));
-  const Expansion m2 = add(multiply(cdx, ady), negate(multiply(adx, cdy)));
-  const Expansion m3 = add(multiply(adx, bdy), negate(multiply(bdx, ady)));
-  return sign(add(add(multiply(adz, m1), multiply(bdz, m2)), multiply(cdz, m3)));
+  // Four points on one axis plane (one slice of an axis-aligned scan) give a zero column.
+  for (int k = 0; k < 3; ++k) {
+    if (a[k] == d[k] && b[k] == d[k] && c[k] == d[k]) return 0;
+  }
+  Expansion adx, ady, adz, bdx, bdy, bdz, cdx, cdy, cdz;
+  difference(a.x(), d.x(), adx);
+  difference(a.y(), d.y(), ady);
+  difference(a.z(), d.z(), adz);
+  difference(b.x(), d.x(), bdx);
+  difference(b.y(), d.y(), bdy);
+  difference(b.z(), d.z(), bdz);
+  difference(c.x(), d.x(), cdx);
+  difference(c.y(), d.y(), cdy);
+  difference(c.z(), d.z(), cdz);
+  Expansion m1, m2, m3;
+  crossTerm(bdx, cdy, cdx, bdy, m1);
+  crossTerm(cdx, ady, adx, cdy, m2);
+  crossTerm(adx, bdy, bdx, ady, m3);
+  Expansion det, term;
+  multiply(adz, m1, det);
+  multiply(bdz, m2, term);
+  addTo(det, term);
+  multiply(cdz, m3, term);
+  addTo(det, term);
+  return sign(det);
 }
 
 // Shewchuk's orient3d: det [a - d; b - d; c - d], positive when d is below the plane of the
@@ -129,8 +170,12 @@ int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double right = (a.y() - c.y()) * (b.x() - c.x());
   const double det = left - right;
   if (std::abs(det) > kOrient2dBound * (std::abs(left) + std::abs(right))) return sign(det);
-  const Expansion exact = add(multiply(difference(a.x(), c.x()), difference(b.y(), c.y())),
-                              negate(multiply(difference(a.y(), c.y()), difference(b.x(), c.x()))));
+  Expansion acx, acy, bcx, bcy, exact;
+  difference(a.x(), c.x(), acx);
+  difference(a.y(), c.y(), acy);
+  difference(b.x(), c.x(), bcx);
+  difference(b.y(), c.y(), bcy);
+  crossTerm(acx, bcy, acy, bcx, exact);
   return sign(exact);
 }
 

@@ -18,35 +18,106 @@ struct Box {
   }
 };
 
-// Cells are indexed from the bounding box's corner; 21 bits per axis fit one 64-bit key.
-class Grid {
+// A bounding-box hierarchy over the triangles, traversed against itself: every pair of
+// triangles whose boxes overlap is met exactly once, whatever the spread of triangle sizes (a
+// cap fan of long thin triangles next to fine slice strips made a uniform grid quadratic).
+class BoxTree {
  public:
-  static constexpr std::int64_t kMaxCells = (1 << 21) - 1;
-
-  Grid(const Box& bounds, double cellSize) : origin_(bounds.lo), size_(cellSize) {
-    const double extent = (bounds.hi - bounds.lo).maxCoeff();
-    if (!(size_ > 0) || extent / size_ > static_cast<double>(kMaxCells)) {
-      size_ = std::max(extent / static_cast<double>(kMaxCells), 1e-300);
-    }
+  BoxTree(const std::vector<Box>& boxes, std::vector<std::uint32_t> items)
+      : boxes_(boxes), items_(std::move(items)) {
+    centres_.resize(boxes.size());
+    for (std::uint32_t i : items_) centres_[i] = (boxes[i].lo + boxes[i].hi) / 2;
+    nodes_.reserve(2 * items_.size() / kLeafSize + 2);
+    build(0, static_cast<std::uint32_t>(items_.size()));
   }
 
-  std::array<std::int64_t, 3> cell(const Vec3& p) const {
-    std::array<std::int64_t, 3> c{};
-    for (int k = 0; k < 3; ++k) {
-      const double f = std::floor((p[k] - origin_[k]) / size_);
-      c[k] = std::clamp<std::int64_t>(static_cast<std::int64_t>(f), 0, kMaxCells);
-    }
-    return c;
-  }
-
-  static std::uint64_t key(const std::array<std::int64_t, 3>& c) {
-    return static_cast<std::uint64_t>(c[0]) | (static_cast<std::uint64_t>(c[1]) << 21) |
-           (static_cast<std::uint64_t>(c[2]) << 42);
+  /// Calls @p visit(i, j) for every pair of items whose boxes overlap, each pair once.
+  template <typename Visit>
+  void overlappingPairs(Visit&& visit) const {
+    if (!nodes_.empty()) descend(0, 0, visit);
   }
 
  private:
-  Vec3 origin_;
-  double size_;
+  static constexpr std::uint32_t kLeafSize = 8;
+
+  struct Node {
+    Box box{Vec3::Zero(), Vec3::Zero()};
+    std::uint32_t first = 0, count = 0;  // leaf: items_[first, first + count)
+    std::uint32_t left = 0, right = 0;   // inner node (count == 0)
+  };
+
+  std::uint32_t build(std::uint32_t first, std::uint32_t count) {
+    const auto index = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back({});
+    Box box{Vec3::Constant(HUGE_VAL), Vec3::Constant(-HUGE_VAL)};
+    for (std::uint32_t k = first; k < first + count; ++k) {
+      box = {box.lo.cwiseMin(boxes_[items_[k]].lo), box.hi.cwiseMax(boxes_[items_[k]].hi)};
+    }
+    nodes_[index].box = box;
+    if (count <= kLeafSize) {
+      nodes_[index].first = first;
+      nodes_[index].count = count;
+      return index;
+    }
+    int axis = 0;
+    (box.hi - box.lo).maxCoeff(&axis);
+    const auto begin = items_.begin() + first;
+    std::nth_element(
+        begin, begin + count / 2, begin + count,
+        [&](std::uint32_t x, std::uint32_t y) { return centres_[x][axis] < centres_[y][axis]; });
+    const std::uint32_t left = build(first, count / 2);
+    const std::uint32_t right = build(first + count / 2, count - count / 2);
+    nodes_[index].left = left;
+    nodes_[index].right = right;
+    return index;
+  }
+
+  template <typename Visit>
+  void descend(std::uint32_t a, std::uint32_t b, Visit& visit) const {
+    const Node &na = nodes_[a], &nb = nodes_[b];
+    if (a == b) {
+      if (na.count > 0) {
+        for (std::uint32_t i = na.first; i < na.first + na.count; ++i) {
+          for (std::uint32_t j = i + 1; j < na.first + na.count; ++j)
+            test(items_[i], items_[j], visit);
+        }
+        return;
+      }
+      descend(na.left, na.left, visit);
+      descend(na.right, na.right, visit);
+      descend(na.left, na.right, visit);
+      return;
+    }
+    if (!na.box.overlaps(nb.box)) return;
+    if (na.count > 0 && nb.count > 0) {
+      for (std::uint32_t i = na.first; i < na.first + na.count; ++i) {
+        for (std::uint32_t j = nb.first; j < nb.first + nb.count; ++j)
+          test(items_[i], items_[j], visit);
+      }
+      return;
+    }
+    // Split the node that is an inner node, the larger one when both are.
+    const bool splitA =
+        nb.count > 0 || (na.count == 0 && (na.box.hi - na.box.lo).squaredNorm() >=
+                                              (nb.box.hi - nb.box.lo).squaredNorm());
+    if (splitA) {
+      descend(na.left, b, visit);
+      descend(na.right, b, visit);
+    } else {
+      descend(a, nb.left, visit);
+      descend(a, nb.right, visit);
+    }
+  }
+
+  template <typename Visit>
+  void test(std::uint32_t i, std::uint32_t j, Visit& visit) const {
+    if (boxes_[i].overlaps(boxes_[j])) visit(std::min(i, j), std::max(i, j));
+  }
+
+  const std::vector<Box>& boxes_;
+  std::vector<std::uint32_t> items_;
+  std::vector<Vec3> centres_;
+  std::vector<Node> nodes_;
 };
 
 bool sameCorners(Triangle a, Triangle b) {
@@ -64,49 +135,21 @@ bool isDegenerate(std::span<const Vec3> positions, const Triangle& t) {
 
 std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
     std::span<const Vec3> positions, std::span<const Triangle> triangles) {
-  std::vector<std::size_t> live;
-  std::vector<Box> boxes(triangles.size());
-  Box bounds{Vec3::Constant(HUGE_VAL), Vec3::Constant(-HUGE_VAL)};
-  double sizeSum = 0;
+  std::vector<std::uint32_t> live;
+  std::vector<Box> boxes(triangles.size(), Box{Vec3::Zero(), Vec3::Zero()});
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     if (isDegenerate(positions, triangles[i])) continue;
     const Vec3 &a = positions[triangles[i][0]], &b = positions[triangles[i][1]],
                &c = positions[triangles[i][2]];
     boxes[i] = {a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
-    bounds = {bounds.lo.cwiseMin(boxes[i].lo), bounds.hi.cwiseMax(boxes[i].hi)};
-    sizeSum += (boxes[i].hi - boxes[i].lo).maxCoeff();
-    live.push_back(i);
+    live.push_back(static_cast<std::uint32_t>(i));
   }
   std::vector<std::pair<std::size_t, std::size_t>> result;
-  if (live.size() < 2) return result;
-
-  const Grid grid(bounds, sizeSum / static_cast<double>(live.size()));
-  std::vector<std::pair<std::uint64_t, std::size_t>> entries;  // (cell key, triangle)
-  for (std::size_t i : live) {
-    const auto lo = grid.cell(boxes[i].lo), hi = grid.cell(boxes[i].hi);
-    for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-      for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-        for (std::int64_t x = lo[0]; x <= hi[0]; ++x) entries.emplace_back(Grid::key({x, y, z}), i);
-  }
-  std::sort(entries.begin(), entries.end());
-
-  for (std::size_t begin = 0; begin < entries.size();) {
-    std::size_t end = begin;
-    while (end < entries.size() && entries[end].first == entries[begin].first) ++end;
-    for (std::size_t p = begin; p < end; ++p) {
-      for (std::size_t q = p + 1; q < end; ++q) {
-        const std::size_t i = entries[p].second, j = entries[q].second;
-        if (!boxes[i].overlaps(boxes[j])) continue;
-        // A pair whose boxes share several cells is tested only in the cell holding the lowest
-        // corner of the boxes' overlap.
-        const Vec3 overlapLo = boxes[i].lo.cwiseMax(boxes[j].lo);
-        if (Grid::key(grid.cell(overlapLo)) != entries[begin].first) continue;
-        if (sameCorners(triangles[i], triangles[j])) continue;
-        if (trianglesIntersect(positions, triangles[i], triangles[j])) result.emplace_back(i, j);
-      }
-    }
-    begin = end;
-  }
+  const BoxTree tree(boxes, std::move(live));
+  tree.overlappingPairs([&](std::uint32_t i, std::uint32_t j) {
+    if (sameCorners(triangles[i], triangles[j])) return;
+    if (trianglesIntersect(positions, triangles[i], triangles[j])) result.emplace_back(i, j);
+  });
   std::sort(result.begin(), result.end());
   return result;
 }

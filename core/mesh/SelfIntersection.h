@@ -12,8 +12,8 @@ namespace fm {
 /// Pairs (i, j), i < j, of triangle indices of @p triangles (over @p positions, mm) that intersect
 /// in the sense of trianglesIntersect(), sorted. Degenerate triangles (see isDegenerate()) and
 /// pairs with the same three indices are skipped: they are counted by their own validators.
-/// A uniform grid of cells about the mean triangle size is the broad phase, so the cost is about
-/// linear in the triangle count for meshes of evenly sized triangles.
+/// The broad phase is a bounding-box hierarchy traversed against itself, so the exact test runs
+/// only on pairs whose boxes overlap (each pair once).
 /// Precondition: every index is < positions.size().
 std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
     std::span<const Vec3> positions, std::span<const Triangle> triangles);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 #include <random>
 
 namespace fm {
@@ -166,9 +167,9 @@ TEST(SelfIntersection, SymmetricAndIndependentOfCornerOrder) {
   EXPECT_LT(hits, pairs);
 }
 
-TEST(SelfIntersection, GridBroadPhaseFindsEveryPair) {
+TEST(SelfIntersection, BroadPhaseFindsEveryPair) {
   std::vector<Vec3> p = gridPoints();
-  for (Vec3& x : p) x *= 3.7;  // cell boundaries no longer fall on the grid
+  for (Vec3& x : p) x *= 3.7;  // splitting planes no longer fall on the grid
   const std::vector<Triangle> tris = randomTriangles(p, 200, 5);
   std::vector<std::pair<std::size_t, std::size_t>> brute;
   for (std::size_t i = 0; i < tris.size(); ++i) {
@@ -187,6 +188,45 @@ TEST(SelfIntersection, TouchingAtAPointOfAnEdgeCounts) {
   const std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(4, 0, 0),  Vec3(0, 4, 0),
                                Vec3(2, 0, 0), Vec3(2, -3, 1), Vec3(2, -3, -1)};
   EXPECT_TRUE(trianglesIntersect(p, {0, 1, 2}, {3, 4, 5}));
+}
+
+}  // namespace
+}  // namespace fm
+
+namespace fm {
+namespace {
+
+// The shape of a fragment mesh: slice strips between contours, closed by two flat cap fans of
+// long thin triangles lying in the first and last slice planes (exactly coplanar, so every cap
+// pair goes down the predicates' exact path).
+TEST(SelfIntersection, CappedCylinderHasNone) {
+  const int n = 200, rings = 12;
+  std::vector<Vec3> p;
+  for (int k = 0; k < rings; ++k) {
+    for (int j = 0; j < n; ++j) {
+      const double a = 2 * std::numbers::pi * j / n;
+      p.emplace_back(30 * std::cos(a) + 0.3 * std::sin(7 * a), 30 * std::sin(a), 1.25 * k);
+    }
+  }
+  const auto id = [&](int k, int j) { return static_cast<PointId>(k * n + (j % n)); };
+  TriangleSoup soup;
+  for (int k = 0; k + 1 < rings; ++k) {
+    for (int j = 0; j < n; ++j) {
+      soup.add({id(k, j), id(k, j + 1), id(k + 1, j + 1)});
+      soup.add({id(k, j), id(k + 1, j + 1), id(k + 1, j)});
+    }
+  }
+  for (int j = 1; j + 1 < n; ++j) {
+    soup.add({id(0, 0), id(0, j + 1), id(0, j)});
+    soup.add({id(rings - 1, 0), id(rings - 1, j), id(rings - 1, j + 1)});
+  }
+  const MeshReport r = validate(p, soup);
+  EXPECT_TRUE(r.valid());
+  EXPECT_EQ(0u, r.selfIntersections);
+  EXPECT_EQ(2, r.euler);
+  // Folding one cap triangle over its neighbour (a vertex pulled across) is caught.
+  p[id(0, 100)] = Vec3(p[id(0, 98)].x() - 1, p[id(0, 98)].y() - 5, 0);
+  EXPECT_GT(countSelfIntersections(p, soup.triangles), 0u);
 }
 
 }  // namespace
