@@ -1,8 +1,11 @@
 #include "tests/sewing/ContourStacks.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <set>
 
 namespace fm::test {
 namespace {
@@ -137,6 +140,107 @@ Stack shiftedCylinder() {
   std::vector<MmLoop> loops;
   for (int k = 0; k < 20; ++k) loops.push_back({k, circleMm({k == 10 ? 4.0 : 0.0, 0}, 15, 1.0)});
   return {"shifted cylinder", makeStackCloud(loops, {0.7, 0.7, 1.5}), kPi * 225 * 19 * 1.5};
+}
+
+std::vector<std::vector<Vec2>> marchingSquares(int nx, int ny,
+                                               const std::function<bool(int, int)>& inside) {
+  auto in = [&](int i, int j) { return i >= 0 && j >= 0 && i < nx && j < ny && inside(i, j); };
+  // Points are keyed by twice their coordinates (integers); each directed segment runs from the
+  // cell side where the contour leaves an inside corner (counter-clockwise around the cell) to
+  // the side where it meets the next inside corner, so the inside stays on the left.
+  using Key = std::pair<int, int>;
+  std::map<Key, Key> next;
+  for (int i = -1; i < nx; ++i)
+    for (int j = -1; j < ny; ++j) {
+      const std::array<std::pair<int, int>, 4> c{{{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+      std::array<bool, 4> v{};
+      for (int k = 0; k < 4; ++k) v[k] = in(c[k].first, c[k].second);
+      auto mid = [&](int k) {
+        const auto& a = c[k];
+        const auto& b = c[(k + 1) % 4];
+        return Key{a.first + b.first, a.second + b.second};
+      };
+      std::vector<int> starts, ends;
+      for (int k = 0; k < 4; ++k) {
+        if (v[k] && !v[(k + 1) % 4]) starts.push_back(k);
+        if (!v[k] && v[(k + 1) % 4]) ends.push_back(k);
+      }
+      // Each start side pairs with the end side just before it (clockwise): the inside corner
+      // between them is cut off alone, so diagonal neighbours stay apart.
+      for (int s0 : starts) {
+        int e = (s0 + 3) % 4;
+        while (std::find(ends.begin(), ends.end(), e) == ends.end()) e = (e + 3) % 4;
+        next[mid(s0)] = mid(e);
+      }
+    }
+  std::vector<std::vector<Vec2>> loops;
+  std::set<Key> done;
+  for (const auto& [start, unused] : next) {
+    if (done.count(start)) continue;
+    std::vector<Vec2> loop;
+    for (Key k = start; !done.count(k); k = next.at(k)) {
+      done.insert(k);
+      loop.emplace_back(k.first / 2.0, k.second / 2.0);
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+Stack voxelized(std::string name, const std::function<double(const Vec3&)>& f, const Vec3& half,
+                const Vec3& spacing, double volumeMm3) {
+  const int nx = static_cast<int>(2 * half.x() / spacing.x()) + 1;
+  const int ny = static_cast<int>(2 * half.y() / spacing.y()) + 1;
+  const int nz = static_cast<int>(2 * half.z() / spacing.z()) + 1;
+  auto mm = [&](int i, int j, int k) {
+    return Vec3(-half.x() + i * spacing.x(), -half.y() + j * spacing.y(),
+                -half.z() + k * spacing.z());
+  };
+  FragmentContours fragment;
+  fragment.frame.spacing = spacing;
+  fragment.frame.origin = -half;
+  for (int k = 0; k < nz; ++k)
+    for (const std::vector<Vec2>&loop :
+         marchingSquares(nx, ny, [&](int i, int j) { return f(mm(i, j, k)) <= 0; })) {
+      Contour c;
+      c.slice = k;
+      c.grid = loop;
+      for (const Vec2& g : loop) c.points.push_back(fragment.frame.toPhysical(g.x(), g.y(), k));
+      fragment.contours.push_back(std::move(c));
+    }
+  return {std::move(name), makePointCloud(fragment), volumeMm3};
+}
+
+Stack voxelSphere() {
+  return voxelized(
+      "voxel sphere", [](const Vec3& p) { return p.norm() - 18.0; }, {20, 20, 20}, {0.8, 0.8, 1.5},
+      4.0 / 3.0 * kPi * 18 * 18 * 18);
+}
+
+Stack voxelTorus() {
+  const double R = 20, r = 8;
+  return voxelized(
+      "voxel torus",
+      [=](const Vec3& p) {
+        const double d = std::hypot(p.x(), p.z()) - R;
+        return std::hypot(d, p.y()) - r;
+      },
+      {30, 10, 30}, {0.7, 0.7, 1.2}, 2 * kPi * kPi * R * r * r);
+}
+
+Stack voxelC() {
+  // Annulus sector 20..10 mm over 280 degrees, open towards +x, 29 mm tall: its end faces lie on
+  // slices, so the stack spans the whole prism.
+  const double ro = 20, ri = 10, open = 40 * kPi / 180, h = 14.5;
+  return voxelized(
+      "voxel C-shape",
+      [=](const Vec3& p) {
+        const double r = std::hypot(p.x(), p.y());
+        const double a = std::abs(std::atan2(p.y(), p.x()));
+        const bool in = r >= ri && r <= ro && a >= open && std::abs(p.z()) <= h;
+        return in ? -1.0 : 1.0;
+      },
+      {22, 22, 16}, {0.6, 0.6, 1.5}, (2 * kPi - 2 * open) / 2 * (ro * ro - ri * ri) * 2 * h);
 }
 
 std::vector<Stack> allStacks() {

@@ -4,6 +4,7 @@
 /// solid's exact volume to compare a mesh against.
 #include "core/geometry/PointCloud.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,21 @@ Stack cShape();            ///< a C-shaped (condyle-like, concave) cross-section
 Stack shiftedCylinder();   ///< a cylinder with one slice shifted sideways by 4 mm
 Stack mirroredCylinder();  ///< the cylinder in a frame whose k axis is flipped
 
-std::vector<Stack> allStacks();
+/// Outer contours of a binary slice image by marching squares on pixel centres (points at the
+/// midpoints between an inside and an outside pixel centre: one coordinate integral, the other
+/// at .5), counter-clockwise with the inside on the left; diagonal neighbours are not joined.
+/// @param inside  inside(i, j) for 0 <= i < nx, 0 <= j < ny; pixels outside the grid are outside
+std::vector<std::vector<Vec2>> marchingSquares(int nx, int ny,
+                                               const std::function<bool(int, int)>& inside);
+
+/// The solid {f(x, y, z) <= 0} (mm) voxelized on a grid of @p spacing over the box
+/// [-half, half]^3 and contoured slice by slice, as the imaging stage would do; the volume is
+/// the analytic one passed in.
+Stack voxelized(std::string name, const std::function<double(const Vec3&)>& f, const Vec3& half,
+                const Vec3& spacing, double volumeMm3);
+
+Stack voxelSphere();  ///< R 18 mm on 0.8 x 0.8 x 1.5 mm voxels
+Stack voxelTorus();   ///< the standing ring on 0.7 x 0.7 x 1.2 mm voxels
+Stack voxelC();       ///< a C-shaped prism on 0.6 x 0.6 x 1.5 mm voxels (concave)
 
 }  // namespace fm::test

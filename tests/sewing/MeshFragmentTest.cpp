@@ -105,7 +105,9 @@ INSTANTIATE_TEST_SUITE_P(Stacks, MeshFragmentStacks,
                          ::testing::Values(Case{test::cylinder, 2}, Case{test::sphere, 2},
                                            Case{test::ellipsoid, 2}, Case{test::torus, 0},
                                            Case{test::cShape, 2}, Case{test::shiftedCylinder, 2},
-                                           Case{test::mirroredCylinder, 2}));
+                                           Case{test::mirroredCylinder, 2},
+                                           Case{test::voxelSphere, 2}, Case{test::voxelTorus, 0},
+                                           Case{test::voxelC, 2}));
 
 }  // namespace
 }  // namespace fm
