@@ -59,8 +59,10 @@ std::vector<Triangle> sewOneToMany(const PointCloud& cloud, const Polyline& cent
 
   std::vector<Triangle> triangles;
   std::size_t cur = 0;  // C points before cur belong to earlier leaves
-  for (std::size_t r = 0; r < ordered.size() && cur < c.size(); ++r) {
-    const std::span<const PointId> rest = std::span<const PointId>(c).subspan(cur);
+  for (std::size_t r = 0; r < ordered.size(); ++r) {
+    // Once C is used up the remaining leaves share its last point: a pinch beats leaving them.
+    const std::span<const PointId> rest =
+        std::span<const PointId>(c).subspan(std::min(cur, c.size() - 1));
     const std::span<const PointId> leaf = ordered[r].sequence;
     StripPlan plan;
     plan.finishLimitMm = options.finishFactor * directedMeanDistanceMm(cloud, leaf, c);
@@ -72,7 +74,9 @@ std::vector<Triangle> sewOneToMany(const PointCloud& cloud, const Polyline& cent
         centreIsLower ? sewStrip(cloud, rest, leaf, plan) : sewStrip(cloud, leaf, rest, plan);
     if (strip.triangles.empty()) continue;
     triangles.insert(triangles.end(), strip.triangles.begin(), strip.triangles.end());
-    cur += (centreIsLower ? strip.lowerEnd : strip.upperEnd) - 1;
+    // The next leaf starts past the last C point this one used: sharing that point would pinch
+    // the patch boundary there (two fans meeting at one vertex) instead of leaving one notch.
+    cur = std::min(cur, c.size() - 1) + (centreIsLower ? strip.lowerEnd : strip.upperEnd);
   }
   return triangles;
 }

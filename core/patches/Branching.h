@@ -16,9 +16,11 @@ namespace fm {
 /// - the leaves are ordered by the position on C of the point nearest their first point (a closed
 ///   C is cut at the first leaf's position; a closed leaf is cut at its point farthest from C, so
 ///   its seam faces the crotch between branches rather than C);
-/// - each leaf is zipped to C from the C point nearest its first point, never before where the
-///   previous leaf stopped (C points skipped in between are fanned back to the leaf's first point
-///   within the finish limit);
+/// - each leaf is zipped to C from the C point nearest its first point, strictly after the last
+///   C point the previous leaf used (so consecutive leaves share no C point: the crotch between
+///   them is one boundary notch, not a pinched vertex), except that once C is used up the
+///   remaining leaves are fanned to C's last point (a pinch there, rather than unsewn leaves);
+///   C points skipped in between are fanned back to the leaf's first point within the limit;
 /// - when a leaf is used up, C's next points are fanned to its last point while within
 ///   options.finishFactor × the directed mean distance leaf -> C, or while the leaf's end is no
 ///   farther from them than the next leaf's first point (the paper's switch rule).

@@ -92,6 +92,23 @@ TEST(NToM, ThreeToTwoLeavesTheUnmatchedPolylineAsABranchEnd) {
   EXPECT_EQ(stats.nToM, 1u);
 }
 
+TEST(NToM, TwoToThreeReducesToAOneToTwoStarAndAPair) {
+  const PointCloud cloud = twoCircles();
+  const auto cluster = join({run(cloud, 0, 0, 11), run(cloud, 0, 14, 7), run(cloud, 1, 0, 5),
+                             run(cloud, 1, 6, 5), run(cloud, 1, 14, 7)});
+  PatchStats stats;
+  const Patch patch = buildPatch(cloud, cluster, {}, &stats);
+  EXPECT_TRUE(isSoundPatch(cloud, patch, cluster));
+  EXPECT_EQ(outwardFraction(cloud, patch, {0, 0}), 1.0);
+  EXPECT_EQ(stats.nToM, 1u);
+  EXPECT_EQ(stats.oneToManyStars, 1u);
+  EXPECT_EQ(stats.oneToOneStrips, 1u);
+  EXPECT_TRUE(patch.branchEnds.empty());
+  for (const UnsewnPoint& u : patch.unsewn) EXPECT_EQ(u.reason, UnsewnReason::BeyondFinish);
+  EXPECT_LE(patch.unsewn.size(), 1u);  // at most the crotch point under the 1-point gap
+  EXPECT_EQ(stats.nonManifoldVertices, 0u);
+}
+
 TEST(BranchEnd, ContourThatEndsBetweenSlicesIsABoundaryLoopNotAHole) {
   // Two tubes on slices 0 and 1; only the first goes on to slice 2.
   const PointCloud cloud = makeCloud({{0, circle({0, 0}, 10, 24)},
