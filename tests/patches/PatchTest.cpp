@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace fm::test {
 namespace {
 
@@ -22,6 +24,18 @@ TEST(Patch, SlicesWithoutANeighbourSliceAreListedAsSingleSlice) {
   EXPECT_EQ(stats.slicePairs, 0u);
   EXPECT_EQ(stats.uncoveredPoints, 16u);
   EXPECT_TRUE(isSoundPatch(cloud, patch, cluster));
+}
+
+TEST(Patch, ResultDoesNotDependOnClusterOrderOrDuplicates) {
+  const PointCloud cloud = makeCloud({{0, circle({0, 0}, 10, 24)}, {1, circle({0, 0}, 10, 30)}});
+  const auto cluster = join({run(cloud, 0, 20, 10), run(cloud, 1, 25, 12)});
+  auto shuffled = join({cluster, run(cloud, 0, 22, 3)});
+  std::reverse(shuffled.begin(), shuffled.end());
+  const Patch a = buildPatch(cloud, cluster);
+  const Patch b = buildPatch(cloud, shuffled);
+  EXPECT_FALSE(a.triangles.empty());
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.unsewn.size(), b.unsewn.size());
 }
 
 TEST(Patch, EmptyClusterGivesAnEmptyPatch) {
