@@ -7,7 +7,8 @@
 #   sewing     <- patches, mesh
 #   imaging    <- geometry, ITK         (the only ITK user in core)
 #   pipeline   <- imaging + the engine
-# VTK and Qt never appear in core/.
+#   compare    <- imaging, mesh, VTK    (the marching-cubes reference)
+# Qt never appears in core/; VTK only in compare/.
 add_subdirectory(geometry)
 foreach(stage phantom mesh tetratree patches sewing)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
@@ -16,7 +17,6 @@ foreach(stage phantom mesh tetratree patches sewing)
 endforeach()
 if(FRAGMESH_BUILD_IMAGING)
   add_subdirectory(imaging)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/CMakeLists.txt)
-    add_subdirectory(pipeline)
-  endif()
+  add_subdirectory(pipeline)
+  add_subdirectory(compare)
 endif()

@@ -19,7 +19,15 @@ fragmesh_add_test(test_geometry
   SOURCES geometry/InclusionTestTest.cpp geometry/SimplifyTest.cpp geometry/PointCloudTest.cpp
   LINKS fragmesh::geometry LABELS unit)
 
-foreach(dir phantom tetratree patches sewing mesh imaging pipeline cli ui)
+# The engine's tests build with no imaging or GUI stack; the rest need ITK (and Qt/VTK).
+set(test_dirs phantom tetratree patches sewing mesh)
+if(FRAGMESH_BUILD_IMAGING)
+  list(APPEND test_dirs imaging pipeline cli)
+endif()
+if(FRAGMESH_BUILD_IMAGING AND FRAGMESH_BUILD_GUI)
+  list(APPEND test_dirs ui)
+endif()
+foreach(dir ${test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

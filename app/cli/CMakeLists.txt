@@ -1,6 +1,6 @@
 find_package(CLI11 REQUIRED)
-add_executable(fragmesh-cli main.cpp Commands.cpp StudySource.cpp)
-target_link_libraries(fragmesh-cli PRIVATE fragmesh::imaging fragmesh::phantom CLI11::CLI11
+add_executable(fragmesh-cli main.cpp Commands.cpp MeshCommand.cpp ParameterFlags.cpp StudySource.cpp)
+target_link_libraries(fragmesh-cli PRIVATE fragmesh::pipeline fragmesh::compare fragmesh::phantom CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_definitions(fragmesh-cli PRIVATE FRAGMESH_VERSION="${PROJECT_VERSION}")
 fragmesh_configure_target(fragmesh-cli)

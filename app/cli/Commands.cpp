@@ -1,5 +1,6 @@
 #include "Commands.h"
 
+#include "ParameterFlags.h"
 #include "StudySource.h"
 #include "core/geometry/AtomicFile.h"
 #include "core/geometry/Error.h"
@@ -36,21 +37,6 @@ json gridJson(const HuImage& ct) {
 void writeJson(const fs::path& path, const json& j, const std::vector<fs::path>& inputs) {
   writeFileAtomically(path, [&](std::ostream& out) { out << j.dump(1) << "\n"; }, inputs);
 }
-
-/// Segmentation flags shared by the commands that segment.
-struct SegmentFlags {
-  SegmentationOptions options;
-  void add(CLI::App& cmd) {
-    cmd.add_option("--threshold", options.thresholdHu, "bone threshold (HU)")->capture_default_str();
-    cmd.add_option("--separation", options.separationMm,
-                   "fragment separation depth (mm): split bone at necks thinner than the parts by "
-                   "this much; 0 = connected components only")
-        ->capture_default_str();
-    cmd.add_option("--min-fragment", options.minFragmentMm3, "smallest fragment kept (mm³)")
-        ->capture_default_str();
-    cmd.add_flag("!--no-fill-holes", options.fillHolesPerSlice, "do not fill holes slice by slice");
-  }
-};
 
 struct Labelled {
   StudySource source;
@@ -163,7 +149,7 @@ void addSegmentCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("segment", "Segment bone and separate it into fragments");
   struct Flags {
     std::string input, series, out, truth, report;
-    SegmentFlags seg;
+    ParameterFlags params;
   };
   auto flags = std::make_shared<Flags>();
   cmd->add_option("INPUT", flags->input, "DICOM folder, volume file or phantom:KIND")->required();
@@ -171,12 +157,13 @@ void addSegmentCommand(CLI::App& app) {
   cmd->add_option("--out", flags->out, "label map to write (.nii.gz, .nrrd, .mha)");
   cmd->add_option("--truth", flags->truth, "ground-truth label map: report the Dice overlap per label");
   cmd->add_option("--report", flags->report, "JSON report to write");
-  flags->seg.add(*cmd);
+  flags->params.add(*cmd, {Stage::Segmentation});
   cmd->callback([flags] {
-    Labelled l = labelStudy(flags->input, "", flags->series, flags->seg.options);
+    const PipelineOptions options = flags->params.options();
+    Labelled l = labelStudy(flags->input, "", flags->series, options.segmentation);
     printFragments(l.fragments);
-    json report = {{"source", flags->input}, {"threshold_hu", flags->seg.options.thresholdHu},
-                   {"separation_mm", flags->seg.options.separationMm}};
+    json report = {{"source", flags->input}, {"threshold_hu", options.segmentation.thresholdHu},
+                   {"separation_mm", options.segmentation.separationMm}};
     for (const auto& f : l.fragments) report["fragments"].push_back({{"label", f.label}, {"voxels", f.voxels}, {"volume_mm3", f.volumeMm3}});
     LabelImage::Pointer truth = l.source.truth;
     if (!flags->truth.empty()) truth = loadLabelMap(flags->truth, l.source.study.ct.GetPointer());
@@ -202,25 +189,24 @@ void addContoursCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("contours", "Extract each fragment's outer contours, slice by slice");
   struct Flags {
     std::string input, series, labels, out;
-    SegmentFlags seg;
-    ContourOptions contours;
+    ParameterFlags params;
+    std::vector<int> labelsWanted;
   };
   auto flags = std::make_shared<Flags>();
   cmd->add_option("INPUT", flags->input, "DICOM folder, volume file or phantom:KIND")->required();
   cmd->add_option("--series", flags->series, "DICOM series UID");
   cmd->add_option("--labels", flags->labels, "label map to use instead of segmenting (one label per fragment)");
   cmd->add_option("--out", flags->out, "contours JSON to write")->required();
-  cmd->add_option("--tolerance", flags->contours.simplifyToleranceMm,
-                  "contour simplification tolerance (mm); 0 keeps every point")
-      ->capture_default_str();
-  cmd->add_option("--label", flags->contours.labels, "only these labels (repeatable)");
-  flags->seg.add(*cmd);
+  cmd->add_option("--label", flags->labelsWanted, "only these labels (repeatable)");
+  flags->params.add(*cmd, {Stage::Segmentation, Stage::Contours});
   cmd->callback([flags] {
+    PipelineOptions options = flags->params.options();
+    options.contours.labels = flags->labelsWanted;
     std::vector<fs::path> inputs = {flags->input};
     if (!flags->labels.empty()) inputs.emplace_back(flags->labels);
     refuseToOverwrite(flags->out, inputs);
-    Labelled l = labelStudy(flags->input, flags->labels, flags->series, flags->seg.options);
-    const std::vector<FragmentContours> all = extractContours(*l.labels, flags->contours);
+    Labelled l = labelStudy(flags->input, flags->labels, flags->series, options.segmentation);
+    const std::vector<FragmentContours> all = extractContours(*l.labels, options.contours);
     json j = {{"source", flags->input}, {"frame", "LPS"}, {"unit", "mm"}, {"grid", gridJson(*l.source.study.ct)}};
     j["fragments"] = json::array();
     std::printf("%6s %6s %10s %8s %10s %8s\n", "label", "piece", "voxels", "slices", "points", "inner");

@@ -15,10 +15,14 @@ int main(int argc, char** argv) {
   fm::cli::addPhantomCommand(app);
   fm::cli::addSegmentCommand(app);
   fm::cli::addContoursCommand(app);
+  fm::cli::addMeshCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const fm::cli::PartialResult& e) {
+    std::cerr << "fragmesh-cli: " << e.what() << "\n";
+    return 3;
   } catch (const fm::Error& e) {
     std::cerr << "fragmesh-cli: error: " << e.what() << "\n";
     return 1;

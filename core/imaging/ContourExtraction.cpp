@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <map>
 
@@ -104,7 +105,7 @@ std::vector<Contour> keepOuterContours(std::vector<Contour> slice, std::vector<C
   return kept;
 }
 
-std::vector<FragmentContours> extractContours(const LabelImage& labels, const ContourOptions& options) {
+std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOptions& options) {
   const auto full = labels.GetLargestPossibleRegion().GetSize();
   std::map<int, Box> boxes;
   const std::uint16_t* l = labels.GetBufferPointer();
@@ -113,8 +114,7 @@ std::vector<FragmentContours> extractContours(const LabelImage& labels, const Co
       for (long i = 0; i < long(full[0]); ++i, ++l)
         if (*l) boxes[*l].add(i, j, k);
 
-  const GridFrame frame = gridFrameOf(labels);
-  std::vector<FragmentContours> result;
+  std::vector<PieceMask> result;
   for (const auto& [label, box] : boxes) {
     if (!options.labels.empty() &&
         std::find(options.labels.begin(), options.labels.end(), label) == options.labels.end())
@@ -125,50 +125,87 @@ std::vector<FragmentContours> extractContours(const LabelImage& labels, const Co
     components->SetFullyConnected(true);
     auto relabel = itk::RelabelComponentImageFilter<LabelImage, LabelImage>::New();
     relabel->SetInput(components->GetOutput());
-    relabel->SetMinimumObjectSize(static_cast<itk::SizeValueType>(std::max<std::int64_t>(1, options.minPieceVoxels)));
+    relabel->SetMinimumObjectSize(
+        static_cast<itk::SizeValueType>(std::max<std::int64_t>(1, options.minPieceVoxels)));
     relabel->Update();
     const LabelImage* pieces = relabel->GetOutput();
     const auto size = pieces->GetLargestPossibleRegion().GetSize();
-    const std::size_t pieceCount = relabel->GetNumberOfObjects();
-
-    for (std::size_t p = 0; p < pieceCount; ++p) {
-      FragmentContours fragment;
-      fragment.label = label;
-      fragment.piece = static_cast<int>(p);
-      fragment.voxels = static_cast<std::int64_t>(relabel->GetSizeOfObjectsInPixels()[p]);
-      fragment.frame = frame;
+    // Each piece gets its own tight crop: a label with many small pieces must not copy its whole
+    // bounding box once per piece.
+    std::vector<Box> pieceBoxes(relabel->GetNumberOfObjects());
+    const std::uint16_t* src = pieces->GetBufferPointer();
+    for (long k = 0; k < long(size[2]); ++k)
+      for (long j = 0; j < long(size[1]); ++j)
+        for (long i = 0; i < long(size[0]); ++i, ++src)
+          if (*src) pieceBoxes[*src - 1].add(i, j, k);
+    for (std::size_t p = 0; p < pieceBoxes.size(); ++p) {
+      const Box& b = pieceBoxes[p];
+      PieceMask piece;
+      piece.label = label;
+      piece.piece = static_cast<int>(p);
+      piece.voxels = b.voxels;
+      piece.offset = {crop.offset[0] + b.lo[0] - 1, crop.offset[1] + b.lo[1] - 1, crop.offset[2] + b.lo[2]};
+      MaskImage::SizeType extent;
+      extent[0] = b.hi[0] - b.lo[0] + 3;
+      extent[1] = b.hi[1] - b.lo[1] + 3;
+      extent[2] = b.hi[2] - b.lo[2] + 1;
+      piece.mask = MaskImage::New();
+      piece.mask->SetRegions(extent);
+      piece.mask->Allocate(true);
       const auto value = static_cast<std::uint16_t>(p + 1);
-      auto slice = Slice::New();
-      Slice::SizeType sliceSize{{size[0], size[1]}};
-      slice->SetRegions(sliceSize);
-      slice->Allocate();
-      for (std::size_t k = 0; k < size[2]; ++k) {
-        const std::uint16_t* plane = pieces->GetBufferPointer() + k * size[0] * size[1];
-        std::uint8_t* dst = slice->GetBufferPointer();
-        bool any = false;
-        for (std::size_t v = 0; v < size[0] * size[1]; ++v) any |= (dst[v] = plane[v] == value);
-        if (!any) continue;
-        const int sliceIndex = static_cast<int>(k + crop.offset[2]);
-        std::vector<Contour> contours;
-        for (std::vector<Vec2>& loop : marchingSquares(*slice)) {
-          Contour c;
-          c.slice = sliceIndex;
-          if (signedArea(loop) < 0) std::reverse(loop.begin(), loop.end());
-          for (const Vec2& v : loop) {
-            const Vec2 g(v.x() + double(crop.offset[0]), v.y() + double(crop.offset[1]));
-            c.grid.push_back(g);
-            c.points.push_back(frame.toPhysical(g.x(), g.y(), sliceIndex));
-          }
-          contours.push_back(std::move(c));
-        }
-        for (Contour& c : keepOuterContours(std::move(contours), &fragment.inner))
-          fragment.contours.push_back(options.simplifyToleranceMm > 0
-                                          ? simplifyContour(c, options.simplifyToleranceMm)
-                                          : std::move(c));
-      }
-      result.push_back(std::move(fragment));
+      std::uint8_t* dst = piece.mask->GetBufferPointer();
+      for (long k = b.lo[2]; k <= b.hi[2]; ++k)
+        for (long j = b.lo[1]; j <= b.hi[1]; ++j)
+          for (long i = b.lo[0]; i <= b.hi[0]; ++i)
+            if (pieces->GetBufferPointer()[(k * size[1] + j) * size[0] + i] == value)
+              dst[((k - b.lo[2]) * extent[1] + (j - b.lo[1] + 1)) * extent[0] + (i - b.lo[0] + 1)] = 1;
+      result.push_back(std::move(piece));
     }
   }
+  return result;
+}
+
+FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame, const ContourOptions& options) {
+  FragmentContours fragment;
+  fragment.label = piece.label;
+  fragment.piece = piece.piece;
+  fragment.voxels = piece.voxels;
+  fragment.frame = frame;
+  const auto size = piece.mask->GetLargestPossibleRegion().GetSize();
+  auto slice = Slice::New();
+  Slice::SizeType sliceSize{{size[0], size[1]}};
+  slice->SetRegions(sliceSize);
+  slice->Allocate();
+  const std::size_t plane = size[0] * size[1];
+  for (std::size_t k = 0; k < size[2]; ++k) {
+    const std::uint8_t* src = piece.mask->GetBufferPointer() + k * plane;
+    if (std::find(src, src + plane, 1) == src + plane) continue;
+    std::copy(src, src + plane, slice->GetBufferPointer());
+    slice->Modified();
+    const int sliceIndex = static_cast<int>(k + piece.offset[2]);
+    std::vector<Contour> contours;
+    for (std::vector<Vec2>& loop : marchingSquares(*slice)) {
+      Contour c;
+      c.slice = sliceIndex;
+      if (signedArea(loop) < 0) std::reverse(loop.begin(), loop.end());
+      for (const Vec2& v : loop) {
+        const Vec2 g(v.x() + double(piece.offset[0]), v.y() + double(piece.offset[1]));
+        c.grid.push_back(g);
+        c.points.push_back(frame.toPhysical(g.x(), g.y(), sliceIndex));
+      }
+      contours.push_back(std::move(c));
+    }
+    for (Contour& c : keepOuterContours(std::move(contours), &fragment.inner))
+      fragment.contours.push_back(options.simplifyToleranceMm > 0 ? simplifyContour(c, options.simplifyToleranceMm)
+                                                                  : std::move(c));
+  }
+  return fragment;
+}
+
+std::vector<FragmentContours> extractContours(const LabelImage& labels, const ContourOptions& options) {
+  const GridFrame frame = gridFrameOf(labels);
+  std::vector<FragmentContours> result;
+  for (const PieceMask& piece : labelPieces(labels, options)) result.push_back(contoursOfPiece(piece, frame, options));
   return result;
 }
 

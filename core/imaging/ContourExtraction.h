@@ -4,6 +4,7 @@
 #include "core/geometry/Contours.h"
 #include "core/imaging/ImageTypes.h"
 
+#include <array>
 #include <vector>
 
 namespace fm {
@@ -17,7 +18,27 @@ struct ContourOptions {
   std::int64_t minPieceVoxels = 8;
   /// Only these labels (empty = every label of the map).
   std::vector<int> labels;
+
+  bool operator==(const ContourOptions&) const = default;
 };
+
+/// One connected piece (26-connected component) of one label, as a 0/1 mask cropped to its
+/// bounding box and padded by one empty voxel in i and j (so every marching-squares contour
+/// closes). Pieces of a label are numbered by size, largest first.
+struct PieceMask {
+  int label = 0;
+  int piece = 0;
+  std::int64_t voxels = 0;
+  MaskImage::Pointer mask;      ///< index (0, 0, 0) is the label map's voxel `offset`
+  std::array<long, 3> offset{};  ///< label-map index of the mask's voxel (0, 0, 0)
+};
+
+/// The pieces of every label (or of options.labels), ordered by label, then piece; pieces smaller
+/// than options.minPieceVoxels are skipped.
+std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOptions& options);
+
+/// The outer contours of one piece (see extractContours) in the label map's frame @p frame.
+FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame, const ContourOptions& options);
 
 /// Extracts, for each label and each of its connected pieces (26-connected), the outer contours
 /// of every slice (k = constant) through the ITK marching-squares filter at level 0.5. Contours

@@ -25,6 +25,8 @@ struct SegmentationOptions {
   /// Fragments smaller than this (mm³) are merged into the fragment they touch most, or dropped
   /// when they touch none (bone dust, noise).
   double minFragmentMm3 = 500.0;
+
+  bool operator==(const SegmentationOptions&) const = default;
 };
 
 struct FragmentInfo {

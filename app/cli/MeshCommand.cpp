@@ -1,0 +1,186 @@
+// fragmesh-cli mesh: the headless main job. CT (or labels) → one closed mesh per fragment piece,
+// exported, with a JSON report whose keys are stable (later tools read them).
+#include "Commands.h"
+#include "ParameterFlags.h"
+#include "StudySource.h"
+#include "core/compare/MarchingCubes.h"
+#include "core/geometry/AtomicFile.h"
+#include "core/geometry/Error.h"
+#include "core/mesh/Export.h"
+#include "core/pipeline/Pipeline.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+namespace fm::cli {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct MeshFlags {
+  std::string input, series, labels, out, format = "stl", report, frame = "lps";
+  bool compareMc = false, quiet = false;
+  ParameterFlags params;
+};
+
+json sewingJson(const SewingResult& s) {
+  json kinds = json::object();
+  for (std::size_t k = 0; k < kSewKindCount; ++k)
+    kinds[toString(static_cast<SewKind>(k))] = {{"steps", s.counts.stepsByKind[k]}, {"triangles", s.counts.trianglesByKind[k]}};
+  return {{"steps", s.steps.size()},
+          {"by_kind", kinds},
+          {"fallback_loops", s.counts.fallbackLoops},
+          {"open_loops", s.counts.openLoops},
+          {"rejected_fills", s.counts.rejectedFills},
+          {"deferred_gaps", s.counts.deferredGaps}};
+}
+
+json patchJson(const FragmentMesher& m) {
+  const PatchStats& p = m.patchStats();
+  return {{"clusters", m.clusters().size()},     {"slice_pairs", p.slicePairs},
+          {"one_to_one", p.oneToOne},            {"one_to_two", p.oneToTwo},
+          {"two_to_two", p.twoToTwo},            {"n_to_m", p.nToM},
+          {"branch_ends", p.branchEnds},         {"isolated_runs_absorbed", m.absorbedRuns()},
+          {"uncovered_points", p.uncoveredPoints}, {"non_manifold_edges", p.nonManifoldEdges},
+          {"triangles", p.triangles}};
+}
+
+void runMesh(const MeshFlags& flags) {
+  const auto start = std::chrono::steady_clock::now();
+  PipelineOptions options = flags.params.options();
+  const auto format = formatFromExtension("x." + flags.format);
+  if (!format) throw InputError("--format must be stl, ply, obj or vtp, not '" + flags.format + "'");
+  if (flags.frame != "lps" && flags.frame != "ras") throw InputError("--frame must be lps or ras");
+  std::vector<fs::path> inputs = {flags.input};
+  if (!flags.labels.empty()) inputs.emplace_back(flags.labels);
+  fs::create_directories(flags.out);
+
+  LoadOptions load;
+  if (!flags.series.empty()) load.seriesUid = flags.series;
+  StudySource source = openStudy(flags.input, load);
+  LabelImage::Pointer given;
+  if (!flags.labels.empty()) given = loadLabelMap(flags.labels, source.study.ct.GetPointer());
+  Pipeline pipeline;
+  pipeline.setStudy(source.study, given);
+  pipeline.setOptions(options);
+  pipeline.run([&](const ProgressReport& r) {
+    if (!flags.quiet && r.stage != Stage::Sewing) std::fprintf(stderr, "fragmesh-cli: %s...\n", toString(r.stage));
+  });
+
+  json report = {{"source", flags.input}, {"frame", flags.frame == "ras" ? "RAS" : "LPS"}, {"unit", "mm"},
+                 {"segmentation_seconds", pipeline.seconds(Stage::Segmentation)},
+                 {"labels_given", pipeline.labelsGiven()}};
+  for (const Parameter& p : parameters()) report["options"][std::string(p.key)] = p.get(options);
+  json pieces = json::array();
+  json totals = {{"pieces", 0}, {"valid", 0}, {"contour_points", 0}, {"vertices", 0}, {"triangles", 0}, {"seconds", 0.0}};
+  if (flags.compareMc) totals["mc_triangles"] = 0, totals["mc_seconds"] = 0.0;
+  bool allValid = true;
+  std::printf("%5s %5s %9s %8s %8s %9s %6s %8s %5s %10s%s\n", "label", "piece", "voxels", "points", "verts",
+              "triangles", "closed", "manifold", "self", "volume cm3", flags.compareMc ? "   MC tris  MC cm3  Hausdorff" : "");
+  for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
+    const FragmentMesher& m = *pipeline.pieces()[i];
+    const MeshReport& r = m.report();
+    double seconds = pipeline.contourSeconds(i);
+    for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing}) seconds += m.seconds()[index(s)];
+    json pj = {{"label", m.contours().label},
+               {"piece", m.contours().piece},
+               {"voxels", m.contours().voxels},
+               {"contour_points", m.cloud().size()},
+               {"vertices", r.vertices},
+               {"triangles", r.triangles},
+               {"closed", r.closed},
+               {"manifold", r.manifold},
+               {"outward", r.outward},
+               {"boundary_edges", r.boundaryEdges},
+               {"non_manifold_edges", r.nonManifoldEdges},
+               {"non_manifold_vertices", r.nonManifoldVertices},
+               {"self_intersections", r.selfIntersections},
+               {"components", r.components},
+               {"vertices_off_contours", r.verticesOffContours},
+               {"volume_mm3", r.volumeMm3},
+               {"area_mm2", r.areaMm2},
+               {"seconds", seconds},
+               {"validation_seconds", m.seconds()[index(Stage::Validation)]},
+               {"patches", patchJson(m)},
+               {"sewing", sewingJson(m.sewing())}};
+    // Only a mesh that passes every check is exported: a broken surface must not reach a planner.
+    if (r.valid()) {
+      char name[64];
+      std::snprintf(name, sizeof name, "fragment-%03d-%d.%s", m.contours().label, m.contours().piece, flags.format.c_str());
+      const fs::path file = fs::path(flags.out) / name;
+      ExportOptions eo;
+      eo.format = format;
+      eo.frame = flags.frame == "ras" ? Frame::Ras : Frame::Lps;
+      eo.protectedPaths = inputs;
+      exportMesh(m.cloud(), m.sewing().soup, file, eo);
+      pj["mesh_file"] = file.string();
+      totals["valid"] = totals["valid"].get<int>() + 1;
+    } else {
+      pj["mesh_file"] = nullptr;
+      pj["error"] = "the mesh failed validation (see closed/manifold/self_intersections); not exported";
+      allValid = false;
+    }
+    char mcText[64] = "";
+    if (flags.compareMc) {
+      std::vector<Vec3> positions = positionsOf(m.cloud());
+      const McComparison mc = compareWithMarchingCubes(pipeline.mask(i), m.cloud().frame,
+                                                       SurfaceView{positions, m.sewing().soup.triangles});
+      pj["mc"] = {{"triangles", mc.triangles},
+                  {"vertices", mc.vertices},
+                  {"seconds", mc.seconds},
+                  {"volume_mm3", mc.volumeMm3},
+                  {"hausdorff_mm", mc.distance.hausdorffMm},
+                  {"mean_distance_mm", mc.distance.meanMm}};
+      totals["mc_triangles"] = totals["mc_triangles"].get<std::size_t>() + mc.triangles;
+      totals["mc_seconds"] = totals["mc_seconds"].get<double>() + mc.seconds;
+      std::snprintf(mcText, sizeof mcText, " %9zu %7.2f %9.3f", mc.triangles, mc.volumeMm3 / 1000, mc.distance.hausdorffMm);
+    }
+    std::printf("%5d %5d %9lld %8zu %8zu %9zu %6s %8s %5zu %10.2f%s\n", m.contours().label, m.contours().piece,
+                static_cast<long long>(m.contours().voxels), m.cloud().size(), r.vertices, r.triangles,
+                r.closed ? "yes" : "NO", r.manifold ? "yes" : "NO", r.selfIntersections, r.volumeMm3 / 1000, mcText);
+    totals["pieces"] = totals["pieces"].get<int>() + 1;
+    totals["contour_points"] = totals["contour_points"].get<std::size_t>() + m.cloud().size();
+    totals["vertices"] = totals["vertices"].get<std::size_t>() + r.vertices;
+    totals["triangles"] = totals["triangles"].get<std::size_t>() + r.triangles;
+    totals["seconds"] = totals["seconds"].get<double>() + seconds;
+    pieces.push_back(std::move(pj));
+  }
+  json problems = json::array();
+  for (const PieceProblem& p : pipeline.problems()) {
+    problems.push_back({{"label", p.label}, {"piece", p.piece}, {"message", p.message}});
+    std::fprintf(stderr, "fragmesh-cli: label %d piece %d not meshed: %s\n", p.label, p.piece, p.message.c_str());
+  }
+  report["pieces"] = std::move(pieces);
+  report["skipped"] = std::move(problems);
+  report["totals"] = totals;
+  report["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!flags.report.empty())
+    writeFileAtomically(flags.report, [&](std::ostream& out) { out << report.dump(1) << "\n"; }, inputs);
+  if (!allValid)
+    throw PartialResult("some pieces failed validation and were not exported (see the report)");
+}
+
+}  // namespace
+
+void addMeshCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("mesh", "Build one closed mesh per fragment piece, export it, report on it");
+  auto flags = std::make_shared<MeshFlags>();
+  cmd->add_option("INPUT", flags->input, "DICOM folder, volume file (.nii, .nii.gz, .nrrd, .mha) or phantom:KIND")->required();
+  cmd->add_option("--series", flags->series, "DICOM series UID (default: the largest series)");
+  cmd->add_option("--labels", flags->labels, "label map to use instead of segmenting (one label per fragment)");
+  cmd->add_option("--out", flags->out, "folder for the meshes")->required();
+  cmd->add_option("--format", flags->format, "stl, ply, obj or vtp")->capture_default_str();
+  cmd->add_option("--frame", flags->frame, "coordinate frame of the exported meshes: lps (ITK, DICOM) or ras (3D Slicer)")
+      ->capture_default_str();
+  cmd->add_option("--report", flags->report, "JSON report to write");
+  cmd->add_flag("--compare-mc", flags->compareMc, "compare each piece with VTK's discrete flying edges on its mask");
+  cmd->add_flag("--quiet", flags->quiet, "no progress messages");
+  flags->params.add(*cmd);
+  cmd->callback([flags] { runMesh(*flags); });
+}
+
+}  // namespace fm::cli

@@ -1,0 +1,107 @@
+#include "core/pipeline/FragmentMesher.h"
+
+#include "core/patches/IsolatedRuns.h"
+#include "core/tetratree/EuclideanClusters.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace fm {
+namespace {
+
+class StageTimer {
+ public:
+  StageTimer(StageSeconds& seconds, std::array<std::size_t, kStageCount>& runs, Stage stage)
+      : seconds_(seconds), stage_(stage), start_(std::chrono::steady_clock::now()) {
+    ++runs[index(stage)];
+  }
+  ~StageTimer() {
+    seconds_[index(stage_)] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  StageSeconds& seconds_;
+  Stage stage_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+FragmentMesher::FragmentMesher(FragmentContours contours)
+    : contours_(std::move(contours)), cloud_(makePointCloud(contours_)) {
+  if (cloud_.size() == 0)
+    throw InputError("fragment " + std::to_string(contours_.label) + " piece " +
+                     std::to_string(contours_.piece) + " has no contour of 3 or more points to mesh");
+}
+
+void FragmentMesher::invalidateFrom(Stage stage) {
+  firstStale_ = std::min(firstStale_, std::max(index(stage), index(Stage::Tree)));
+}
+
+void FragmentMesher::update(const PipelineOptions& options, const std::atomic<bool>* cancel) {
+  if (hasTree_) firstStale_ = std::min(firstStale_, firstChangedStage(applied_, options));
+  auto checkCancel = [&] {
+    if (cancel && cancel->load()) throw Cancelled();
+  };
+  using Step = void (FragmentMesher::*)(const PipelineOptions&);
+  constexpr std::pair<Stage, Step> steps[] = {
+      {Stage::Tree, &FragmentMesher::buildTree},         {Stage::Clusters, &FragmentMesher::buildClusters},
+      {Stage::Patches, &FragmentMesher::buildPatches},   {Stage::Sewing, &FragmentMesher::sew},
+      {Stage::Validation, &FragmentMesher::validateMesh}};
+  for (const auto& [stage, step] : steps) {
+    if (index(stage) < firstStale_) continue;
+    checkCancel();
+    StageTimer timer(seconds_, runs_, stage);
+    (this->*step)(options);
+    firstStale_ = index(stage) + 1;
+  }
+  applied_ = options;
+}
+
+void FragmentMesher::buildTree(const PipelineOptions& options) {
+  // The tree stays live: option changes update it in place (its revision tells the viewer).
+  if (!hasTree_) {
+    tree_ = TetraTree::build(cloud_, options.tree);
+    hasTree_ = true;
+  } else {
+    tree_.setOptions(options.tree);
+  }
+}
+
+void FragmentMesher::buildClusters(const PipelineOptions& options) {
+  clusterDistanceMm_ = options.clusterDistanceMm > 0 ? options.clusterDistanceMm
+                                                     : clusterOptionsFor(cloud_.frame).distanceMm;
+  clusters_.clear();
+  clusterLeaf_.clear();
+  for (NodeId leaf : tree_.leaves()) {
+    for (auto& cluster : euclideanClusters(cloud_, tree_.points(leaf), clusterDistanceMm_)) {
+      clusters_.push_back(std::move(cluster));
+      clusterLeaf_.push_back(leaf);
+    }
+  }
+  absorbedRuns_ = absorbIsolatedRuns(cloud_, clusters_, options.patches.isolatedRunMaxPoints).runs;
+}
+
+void FragmentMesher::buildPatches(const PipelineOptions& options) {
+  patches_.clear();
+  patchStats_ = {};
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    if (clusters_[c].empty()) continue;
+    PatchStats stats;
+    Patch patch = buildPatch(cloud_, clusters_[c], options.patches, &stats);
+    patchStats_.add(stats);
+    if (patches_.empty() || patches_.back().leaf != clusterLeaf_[c]) patches_.push_back({clusterLeaf_[c], {}});
+    patches_.back().patches.push_back(std::move(patch));
+  }
+}
+
+void FragmentMesher::sew(const PipelineOptions& options) {
+  sewing_ = sewFragment(cloud_, tree_, patches_, options.sewing);
+}
+
+void FragmentMesher::validateMesh(const PipelineOptions& options) {
+  report_ = validate(cloud_, sewing_.soup, options.validation);
+}
+
+}  // namespace fm

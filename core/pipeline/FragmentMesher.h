@@ -1,0 +1,80 @@
+#pragma once
+/// @file FragmentMesher.h
+/// The live meshing of one fragment piece: contours → tetra-tree → clusters → patches → sewing →
+/// report, each stage's result kept, so a changed option re-runs only the stages after it (a new
+/// sewing threshold re-sews; it does not rebuild the tree).
+#include "core/geometry/PointCloud.h"
+#include "core/mesh/Validate.h"
+#include "core/patches/Patch.h"
+#include "core/pipeline/PipelineOptions.h"
+#include "core/sewing/SewFragment.h"
+#include "core/tetratree/TetraTree.h"
+
+#include <atomic>
+#include <vector>
+
+namespace fm {
+
+/// Thrown between stages when the caller asked to stop.
+class Cancelled : public Error {
+ public:
+  Cancelled() : Error("cancelled") {}
+};
+
+class FragmentMesher {
+ public:
+  explicit FragmentMesher(FragmentContours contours);
+
+  /// Brings every stage up to date with @p options, re-running from the first stale one.
+  /// @throws Cancelled when @p cancel becomes true between stages
+  void update(const PipelineOptions& options, const std::atomic<bool>* cancel = nullptr);
+
+  /// Marks @p stage and every later one stale (the next update re-runs them).
+  void invalidateFrom(Stage stage);
+
+  const FragmentContours& contours() const { return contours_; }
+  const PointCloud& cloud() const { return cloud_; }
+  const TetraTree& tree() const { return tree_; }
+  /// Clusters of each leaf (after isolated-run absorption): leafClusters()[i] belongs to
+  /// clusterLeaf()[i].
+  const std::vector<std::vector<PointId>>& clusters() const { return clusters_; }
+  const std::vector<NodeId>& clusterLeaf() const { return clusterLeaf_; }
+  const std::vector<LeafPatches>& patches() const { return patches_; }
+  const PatchStats& patchStats() const { return patchStats_; }
+  const SewingResult& sewing() const { return sewing_; }
+  const MeshReport& report() const { return report_; }
+  double clusterDistanceMm() const { return clusterDistanceMm_; }
+  std::size_t absorbedRuns() const { return absorbedRuns_; }
+
+  /// How many times each stage ran (tests check that only the affected stages re-run).
+  const std::array<std::size_t, kStageCount>& runs() const { return runs_; }
+  /// Seconds each stage took the last time it ran.
+  const StageSeconds& seconds() const { return seconds_; }
+
+ private:
+  void buildTree(const PipelineOptions& options);
+  void buildClusters(const PipelineOptions& options);
+  void buildPatches(const PipelineOptions& options);
+  void sew(const PipelineOptions& options);
+  void validateMesh(const PipelineOptions& options);
+
+  FragmentContours contours_;
+  PointCloud cloud_;
+  TetraTree tree_;
+  std::vector<std::vector<PointId>> clusters_;
+  std::vector<NodeId> clusterLeaf_;
+  std::vector<LeafPatches> patches_;
+  PatchStats patchStats_;
+  SewingResult sewing_;
+  MeshReport report_;
+  double clusterDistanceMm_ = 0;
+  std::size_t absorbedRuns_ = 0;
+
+  std::size_t firstStale_ = index(Stage::Tree);
+  bool hasTree_ = false;
+  PipelineOptions applied_;
+  std::array<std::size_t, kStageCount> runs_{};
+  StageSeconds seconds_{};
+};
+
+}  // namespace fm

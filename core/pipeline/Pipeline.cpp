@@ -1,0 +1,137 @@
+#include "core/pipeline/Pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <thread>
+
+namespace fm {
+namespace {
+
+double since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Why a piece cannot be meshed, or empty when it can.
+std::string unmeshable(const FragmentContours& f) {
+  std::set<int> slices;
+  for (const Contour& c : f.contours) slices.insert(c.slice);
+  if (slices.size() < 2)
+    return "it lies on a single slice (" + std::to_string(f.voxels) +
+           " voxels): a one-slice fragment bounds no volume at this slice spacing";
+  return {};
+}
+
+}  // namespace
+
+void Pipeline::setStudy(Study study, LabelImage::Pointer givenLabels) {
+  study_ = std::move(study);
+  labelsGiven_ = givenLabels != nullptr;
+  labels_ = givenLabels;
+  labelInfo_.clear();
+  pieces_.clear();
+  problems_.clear();
+  firstStale_ = labelsGiven_ ? index(Stage::Contours) : index(Stage::Segmentation);
+}
+
+void Pipeline::setOptions(const PipelineOptions& options) { options_ = options; }
+
+void Pipeline::segment() {
+  Segmentation s = segmentFragments(*study_.ct, options_.segmentation);
+  labels_ = s.labels;
+  labelInfo_ = std::move(s.fragments);
+}
+
+void Pipeline::extract() {
+  pieces_.clear();
+  problems_.clear();
+  masks_.clear();
+  contourSeconds_.clear();
+  if (labelsGiven_) labelInfo_ = labelSizes(*labels_);
+  if (labelInfo_.empty()) throw InputError("the label map holds no label (every voxel is 0): nothing to mesh");
+  const GridFrame frame = gridFrameOf(*labels_);
+  for (PieceMask& mask : labelPieces(*labels_, options_.contours)) {
+    const auto start = std::chrono::steady_clock::now();
+    FragmentContours f = contoursOfPiece(mask, frame, options_.contours);
+    const double seconds = since(start);
+    const std::string why = unmeshable(f);
+    if (!why.empty()) {
+      problems_.push_back({f.label, f.piece, why});
+      continue;
+    }
+    pieces_.push_back(std::make_unique<FragmentMesher>(std::move(f)));
+    masks_.push_back(std::move(mask));
+    contourSeconds_.push_back(seconds);
+  }
+  if (pieces_.empty()) {
+    std::string msg = "no fragment piece can be meshed:";
+    for (const PieceProblem& p : problems_)
+      msg += "\n  label " + std::to_string(p.label) + " piece " + std::to_string(p.piece) + ": " + p.message;
+    throw InputError(msg);
+  }
+}
+
+void Pipeline::run(const ProgressFn& progress, const std::atomic<bool>* cancel, int threads) {
+  if (!study_.ct) throw InputError("no study is open");
+  const std::size_t changed = firstChangedStage(applied_, options_);
+  if (changed <= index(Stage::Contours)) firstStale_ = std::min(firstStale_, std::max(changed, labelsGiven_ ? index(Stage::Contours) : changed));
+  auto report = [&](Stage s, std::size_t done) {
+    if (progress) progress({s, done, pieces_.size()});
+  };
+  auto checkCancel = [&] {
+    if (cancel && cancel->load()) throw Cancelled();
+  };
+  if (firstStale_ <= index(Stage::Segmentation) && !labelsGiven_) {
+    checkCancel();
+    report(Stage::Segmentation, 0);
+    const auto start = std::chrono::steady_clock::now();
+    ++runs_[index(Stage::Segmentation)];
+    segment();
+    seconds_[index(Stage::Segmentation)] = since(start);
+    firstStale_ = index(Stage::Contours);
+  }
+  if (firstStale_ <= index(Stage::Contours)) {
+    checkCancel();
+    report(Stage::Contours, 0);
+    const auto start = std::chrono::steady_clock::now();
+    ++runs_[index(Stage::Contours)];
+    extract();
+    seconds_[index(Stage::Contours)] = since(start);
+    firstStale_ = index(Stage::Tree);
+  }
+
+  // Pieces are independent: mesh them on all cores, largest first so the work balances.
+  std::vector<FragmentMesher*> order;
+  for (auto& p : pieces_) order.push_back(p.get());
+  std::stable_sort(order.begin(), order.end(),
+                   [](auto* a, auto* b) { return a->cloud().size() > b->cloud().size(); });
+  const unsigned workers = std::max(1u, std::min<unsigned>(threads > 0 ? unsigned(threads) : std::thread::hardware_concurrency(),
+                                                           unsigned(order.size())));
+  std::atomic<std::size_t> next{0}, done{0};
+  std::exception_ptr failure;
+  std::mutex mutex;
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < order.size();) {
+      try {
+        order[i]->update(options_, cancel);
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+        next = order.size();
+      }
+      const std::size_t d = ++done;
+      std::lock_guard lock(mutex);
+      report(Stage::Sewing, d);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  applied_ = options_;
+}
+
+}  // namespace fm
