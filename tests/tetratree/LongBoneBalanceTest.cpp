@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace fm {
@@ -67,6 +68,20 @@ TEST(LongBoneBalance, AdaptiveLeavesAreBalanced) {
   ASSERT_LT(adaptive.depth, tree.options().maxDepth);  // so maxLeafPoints alone decided
   EXPECT_LE(adaptive.max, tree.options().maxLeafPoints);
   // Uniform subdivision piles the ends' points into few cones; adaptive evens them out.
+  // Where the splitting went: cones looking at the ends (axis within 45 degrees of the long axis,
+  // principal axis x) against those looking at the shaft.
+  double endLevels = 0, shaftLevels = 0;
+  int ends = 0, shafts = 0;
+  for (const NodeId leaf : tree.leaves()) {
+    const double along = std::abs(tree.node(leaf).envelope.axis.dot(tree.frame().axes.col(0)));
+    (along > std::sqrt(0.5) ? endLevels : shaftLevels) += tree.node(leaf).level;
+    ++(along > std::sqrt(0.5) ? ends : shafts);
+  }
+  std::cout << "  mean leaf level: " << endLevels / ends << " towards the ends (" << ends
+            << " leaves), " << shaftLevels / shafts << " towards the shaft (" << shafts
+            << " leaves)\n";
+  EXPECT_GT(endLevels / ends, shaftLevels / shafts + 1.0);
+
   const double adaptiveSpread = static_cast<double>(adaptive.max) / adaptive.median;
   const double uniformSpread = static_cast<double>(uniform.max) / uniform.median;
   // A split quarters a cone's points at best, so max/median near 4 is as even as splitting gets.
