@@ -1,11 +1,14 @@
 #include "core/sewing/SewFragment.h"
 
 #include "core/geometry/Error.h"
+#include "core/mesh/TriangleIntersection.h"
 #include "core/sewing/ChainStrip.h"
 #include "core/sewing/EarClipping.h"
 #include "core/sewing/HalfEdgeGuard.h"
 #include "core/sewing/MinAreaTriangulation.h"
 #include "core/sewing/SlabHoles.h"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <limits>
@@ -13,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -104,7 +108,7 @@ std::vector<PointId> contourFrom(const PointCloud& cloud, PointId start) {
 class Sewer {
  public:
   Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options)
-      : cloud_(cloud), tree_(tree), options_(options) {}
+      : cloud_(cloud), tree_(tree), options_(options), positions_(positionsOf(cloud)) {}
 
   SewingResult run(const std::vector<LeafPatches>& patchesPerLeaf);
 
@@ -120,6 +124,10 @@ class Sewer {
                const std::vector<Triangle>& triangles, std::vector<std::vector<PointId>> polylines,
                double widthMm);
   bool exists(PointId a, PointId b) const { return guard_.hasEdge(a, b); }
+  /// True when a triangle of @p tris crosses a triangle already in slice pair (k, k + 1) or in
+  /// the caps on its two slices (the only triangles a slice-pair fill can meet).
+  bool crossesSlab(const std::vector<Triangle>& tris, int k) const;
+  void registerTriangle(std::size_t index);
 
   const PointCloud& cloud_;
   const TetraTree& tree_;
@@ -131,7 +139,43 @@ class Sewer {
   std::map<int, std::vector<int>> slabOwners_;
   std::map<NodeId, std::vector<Job>> jobs_;
   std::vector<Job> caps_;
+  std::vector<Vec3> positions_;
+  std::unordered_map<int, std::vector<std::size_t>> slabIndex_;  ///< soup triangles per pair
+  bool strict_ = true;  ///< fillHole accepts only crossing-free tilings (first attempt)
 };
+
+bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
+  auto it = slabIndex_.find(k);
+  auto box = [&](const Triangle& t) {
+    Eigen::AlignedBox3d b;
+    for (PointId v : t) b.extend(positions_[v]);
+    return b;
+  };
+  for (std::size_t a = 0; a < tris.size(); ++a) {
+    const Eigen::AlignedBox3d ba = box(tris[a]);
+    if (it != slabIndex_.end())
+      for (std::size_t u : it->second) {
+        const Triangle& tu = result_.soup.triangles[u];
+        if (ba.intersects(box(tu)) && trianglesIntersect(positions_, tris[a], tu)) return true;
+      }
+    for (std::size_t b = a + 1; b < tris.size(); ++b)
+      if (ba.intersects(box(tris[b])) && trianglesIntersect(positions_, tris[a], tris[b]))
+        return true;
+  }
+  return false;
+}
+
+void Sewer::registerTriangle(std::size_t index) {
+  const Triangle& t = result_.soup.triangles[index];
+  const int lo = std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
+  const int hi = std::max({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
+  if (hi == lo) {  // a cap or a flat fallback triangle touches both pairs of its slice
+    slabIndex_[lo - 1].push_back(index);
+    slabIndex_[lo].push_back(index);
+  } else {
+    for (int k = lo; k < hi; ++k) slabIndex_[k].push_back(index);
+  }
+}
 
 void Sewer::collectPatches(const std::vector<LeafPatches>& patchesPerLeaf) {
   const bool mirrored = isMirrored(cloud_.frame);
@@ -241,6 +285,16 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     const std::vector<PointId>& lower = runs[firstLower ? 0 : 1];
     std::vector<PointId> upper(runs[firstLower ? 1 : 0].rbegin(), runs[firstLower ? 1 : 0].rend());
     auto tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells);
+    if (tiles && crossesSlab(*tiles, k)) {
+      // The least-area tiling folds through a neighbour: try the paper's greedy rule.
+      auto greedy = tileChains(cloud_, lower, upper, existsFn, 1);
+      if (greedy && !crossesSlab(*greedy, k))
+        tiles = std::move(greedy);
+      else if (strict_)
+        return false;
+      else
+        ++result_.counts.crossingFills;
+    }
     if (!tiles || !guard_.tryAdd(*tiles)) return false;
     out.insert(out.end(), tiles->begin(), tiles->end());
     polylines.push_back(lower);
@@ -263,8 +317,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       runOf[at] = r;
     }
   }
-  double best = std::numeric_limits<double>::infinity();
-  std::size_t bi = n, bj = n;
+  std::vector<std::tuple<double, std::size_t, std::size_t>> bridges;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
       const PointId a = loop[i], b = loop[j];
@@ -272,24 +325,28 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       if (exists(a, b)) continue;
       double d = distanceMm(cloud_, a, b);
       if (cloud_[a].contour == cloud_[b].contour) d += 1e6;
-      if (d < best) {
-        best = d;
-        bi = i;
-        bj = j;
-      }
+      bridges.emplace_back(d, i, j);
     }
-  if (bi == n) return false;
-  const std::vector<PointId> first(loop.begin() + static_cast<long>(bi),
-                                   loop.begin() + static_cast<long>(bj) + 1);
-  std::vector<PointId> second(loop.begin() + static_cast<long>(bj), loop.end());
-  second.insert(second.end(), loop.begin(), loop.begin() + static_cast<long>(bi) + 1);
-  const std::size_t before = out.size();
-  const std::size_t polyBefore = polylines.size();
-  if (fillHole(first, k, out, polylines, branched) && fillHole(second, k, out, polylines, branched))
-    return true;
-  guard_.remove(std::span<const Triangle>(out).subspan(before));
-  out.resize(before);
-  polylines.resize(polyBefore);
+  // The closest bridges first; the first whose two strips cross nothing wins.
+  constexpr std::size_t kBridgesTried = 6;
+  std::partial_sort(bridges.begin(),
+                    bridges.begin() + static_cast<long>(std::min(kBridgesTried, bridges.size())),
+                    bridges.end());
+  for (std::size_t c = 0; c < bridges.size() && c < kBridgesTried; ++c) {
+    const auto [d, bi, bj] = bridges[c];
+    const std::vector<PointId> first(loop.begin() + static_cast<long>(bi),
+                                     loop.begin() + static_cast<long>(bj) + 1);
+    std::vector<PointId> second(loop.begin() + static_cast<long>(bj), loop.end());
+    second.insert(second.end(), loop.begin(), loop.begin() + static_cast<long>(bi) + 1);
+    const std::size_t before = out.size();
+    const std::size_t polyBefore = polylines.size();
+    if (fillHole(first, k, out, polylines, branched) &&
+        fillHole(second, k, out, polylines, branched))
+      return true;
+    guard_.remove(std::span<const Triangle>(out).subspan(before));
+    out.resize(before);
+    polylines.resize(polyBefore);
+  }
   return false;
 }
 
@@ -299,7 +356,16 @@ void Sewer::runJob(const Job& job) {
   SewKind kind = job.kind;
   if (job.kind == SewKind::Seam) {
     bool branched = false;
-    if (!fillHole(job.loop, job.slice, tris, polylines, branched)) {
+    strict_ = true;
+    bool filled = fillHole(job.loop, job.slice, tris, polylines, branched);
+    if (!filled) {
+      // No crossing-free tiling: close the gap anyway (a hole is worse), and count it.
+      strict_ = false;
+      tris.clear();
+      polylines.clear();
+      filled = fillHole(job.loop, job.slice, tris, polylines, branched);
+    }
+    if (!filled) {
       ++result_.counts.rejectedFills;
       return;
     }
@@ -402,7 +468,10 @@ void Sewer::addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int s
   step.slice = slice;
   step.begin = result_.soup.size();
   const int id = static_cast<int>(result_.steps.size());
-  for (const Triangle& t : triangles) result_.soup.add(t, static_cast<int>(node), id);
+  for (const Triangle& t : triangles) {
+    result_.soup.add(t, static_cast<int>(node), id);
+    registerTriangle(result_.soup.size() - 1);
+  }
   step.end = result_.soup.size();
   step.polylines = std::move(polylines);
   step.widthMm = widthMm;

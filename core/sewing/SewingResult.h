@@ -51,6 +51,8 @@ struct SewingCounts {
   std::size_t openLoops = 0;         ///< loops left open (too large, or no manifold closing)
   std::size_t openLoopVertices = 0;  ///< vertices on them
   std::size_t deferredGaps = 0;      ///< gaps wider than maxGapMm passed up at least one level
+  std::size_t crossingFills = 0;     ///< gap strips closed although no tiling tried avoids
+                                     ///< crossing a triangle of their slice pair
   std::size_t rejectedFills = 0;     ///< fills refused because a triangle would break manifoldness
   std::size_t flatContours = 0;      ///< contours with no partner on either side (left out: a
                                      ///< single-slice sliver bounds no volume)

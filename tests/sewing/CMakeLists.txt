@@ -1,3 +1,4 @@
 fragmesh_add_test(test_sewing
   SOURCES ContourStacks.cpp TriangulationTest.cpp MeshFragmentTest.cpp SewingBehaviourTest.cpp
-  LINKS fragmesh::sewing fragmesh::mesh LABELS unit)
+    PhantomSewingTest.cpp
+  LINKS fragmesh::sewing fragmesh::mesh fragmesh::phantom LABELS unit)
