@@ -1,0 +1,99 @@
+// The CLI contract: exit codes, messages, the report's stable keys, outputs that never replace
+// an input.
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result cli(const std::string& args) {
+  Result r;
+  const std::string command = std::string(FRAGMESH_CLI) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) r.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("fragmesh-cli-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, VersionAndHelp) {
+  const Result v = cli("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.output.find("fragmesh-cli"), std::string::npos);
+  const Result h = cli("mesh --help");
+  EXPECT_EQ(h.code, 0);
+  for (const char* flag : {"--sewing-threshold", "--two-to-two", "--cluster-distance", "--tree-depth", "--compare-mc"})
+    EXPECT_NE(h.output.find(flag), std::string::npos) << flag;
+}
+
+TEST_F(Cli, MeshesThePatellaAndWritesTheReport) {
+  const Result r = cli("mesh phantom:patella --quiet --out " + path("out") + " --report " + path("report.json"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(path("report.json"));
+  const auto report = nlohmann::json::parse(in);
+  ASSERT_EQ(report["pieces"].size(), 1u);
+  const auto& piece = report["pieces"][0];
+  for (const char* key : {"label", "piece", "voxels", "contour_points", "vertices", "triangles", "closed", "manifold",
+                          "self_intersections", "components", "vertices_off_contours", "volume_mm3", "mesh_file", "seconds"})
+    EXPECT_TRUE(piece.contains(key)) << key;
+  EXPECT_TRUE(piece["closed"].get<bool>());
+  EXPECT_TRUE(piece["manifold"].get<bool>());
+  EXPECT_EQ(piece["self_intersections"].get<int>(), 0);
+  EXPECT_EQ(piece["vertices_off_contours"].get<int>(), 0);
+  EXPECT_EQ(piece["vertices"], piece["contour_points"]);
+  EXPECT_TRUE(fs::exists(piece["mesh_file"].get<std::string>()));
+  EXPECT_TRUE(report.contains("totals"));
+  // No temporary file is left behind by the atomic writes.
+  for (const auto& e : fs::directory_iterator(path("out"))) EXPECT_EQ(e.path().extension(), ".stl") << e.path();
+}
+
+TEST_F(Cli, BadInputGivesAClearMessageAndExitCode1) {
+  Result r = cli("info " + path("missing.nii.gz"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
+  r = cli("mesh phantom:femur --out " + path("o"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("patella"), std::string::npos) << "lists the valid kinds: " << r.output;
+  r = cli("mesh phantom:patella --out " + path("o") + " --sewing-threshold -3");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("Sewing threshold"), std::string::npos) << r.output;
+  r = cli("mesh phantom:patella --out " + path("o") + " --threshold 5000");
+  EXPECT_EQ(r.code, 1);
+}
+
+TEST_F(Cli, NeverWritesOverAnInput) {
+  ASSERT_EQ(cli("phantom --kind patella --size 40 40 24 --out " + path("ct.nii.gz")).code, 0);
+  const auto before = fs::file_size(path("ct.nii.gz"));
+  const Result r = cli("segment " + path("ct.nii.gz") + " --out " + path("ct.nii.gz"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("refusing to overwrite"), std::string::npos) << r.output;
+  EXPECT_EQ(fs::file_size(path("ct.nii.gz")), before);
+}
+
+}  // namespace

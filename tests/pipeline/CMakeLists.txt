@@ -1,0 +1,3 @@
+fragmesh_add_test(test_pipeline
+  SOURCES PipelineTest.cpp ParametersTest.cpp
+  LINKS fragmesh::pipeline fragmesh::phantom LABELS unit)

@@ -1,0 +1,143 @@
+#include "core/pipeline/Pipeline.h"
+
+#include "core/imaging/GridConversion.h"
+#include "core/phantom/Phantom.h"
+
+#include <gtest/gtest.h>
+
+namespace fm {
+namespace {
+
+Study patellaStudy() {
+  PhantomOptions o;
+  o.size = {80, 80, 40};
+  o.spacingMm = Vec3(0.8, 0.8, 1.5);
+  Study s;
+  s.ct = toItkImage(makePhantom(o).ct);
+  s.source = "phantom:patella";
+  return s;
+}
+
+std::size_t runsOf(const Pipeline& p, Stage s) { return p.pieces().front()->runs()[index(s)]; }
+
+TEST(Pipeline, PatellaGivesOneValidClosedMesh) {
+  Pipeline p;
+  p.setStudy(patellaStudy());
+  p.run();
+  ASSERT_EQ(p.pieces().size(), 1u);
+  const FragmentMesher& m = *p.pieces().front();
+  const MeshReport& r = m.report();
+  EXPECT_TRUE(r.closed);
+  EXPECT_TRUE(r.manifold);
+  EXPECT_TRUE(r.outward);
+  EXPECT_EQ(r.selfIntersections, 0u);
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_EQ(r.verticesOffContours, 0u);
+  EXPECT_EQ(r.vertices, m.cloud().size()) << "every contour point is a mesh vertex";
+  EXPECT_TRUE(r.valid());
+}
+
+TEST(Pipeline, AChangedOptionRerunsOnlyTheStagesAfterIt) {
+  Pipeline p;
+  p.setStudy(patellaStudy());
+  p.run();
+  const std::uint64_t treeRevision = p.pieces().front()->tree().revision();
+  for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing, Stage::Validation})
+    EXPECT_EQ(runsOf(p, s), 1u) << toString(s);
+
+  PipelineOptions o = p.options();
+  o.sewing.maxGapMm = 5.0;
+  p.setOptions(o);
+  p.run();
+  EXPECT_EQ(p.runs(Stage::Segmentation), 1u);
+  EXPECT_EQ(p.runs(Stage::Contours), 1u);
+  EXPECT_EQ(runsOf(p, Stage::Tree), 1u);
+  EXPECT_EQ(runsOf(p, Stage::Clusters), 1u);
+  EXPECT_EQ(runsOf(p, Stage::Patches), 1u);
+  EXPECT_EQ(runsOf(p, Stage::Sewing), 2u);
+  EXPECT_EQ(runsOf(p, Stage::Validation), 2u);
+  EXPECT_EQ(p.pieces().front()->tree().revision(), treeRevision) << "the tree was not touched";
+
+  o.clusterDistanceMm = 3.0;
+  p.setOptions(o);
+  p.run();
+  EXPECT_EQ(runsOf(p, Stage::Tree), 1u);
+  EXPECT_EQ(runsOf(p, Stage::Clusters), 2u);
+  EXPECT_EQ(runsOf(p, Stage::Patches), 2u);
+  EXPECT_EQ(runsOf(p, Stage::Sewing), 3u);
+
+  // The tree stays live: a new depth updates it in place (a new revision), it is not re-made.
+  o.tree.maxLeafPoints = 400;
+  p.setOptions(o);
+  p.run();
+  EXPECT_EQ(runsOf(p, Stage::Tree), 2u);
+  EXPECT_GT(p.pieces().front()->tree().revision(), treeRevision);
+  EXPECT_EQ(p.runs(Stage::Contours), 1u);
+
+  // Nothing changed: nothing runs.
+  p.run();
+  EXPECT_EQ(runsOf(p, Stage::Tree), 2u);
+  EXPECT_EQ(runsOf(p, Stage::Validation), 4u);
+
+  // The threshold is upstream of everything: the pieces are made anew.
+  o.segmentation.thresholdHu = 300;
+  p.setOptions(o);
+  p.run();
+  EXPECT_EQ(p.runs(Stage::Segmentation), 2u);
+  EXPECT_EQ(p.runs(Stage::Contours), 2u);
+  EXPECT_EQ(runsOf(p, Stage::Tree), 1u) << "a fresh mesher per piece";
+}
+
+TEST(Pipeline, GivenLabelsSkipSegmentation) {
+  PhantomOptions o;
+  o.size = {80, 80, 40};
+  const Phantom phantom = makePhantom(o);
+  Pipeline p;
+  Study s;
+  s.ct = toItkImage(phantom.ct);
+  p.setStudy(s, toItkImage(phantom.truth));
+  p.run();
+  EXPECT_EQ(p.runs(Stage::Segmentation), 0u);
+  EXPECT_EQ(p.pieces().size(), 1u);
+}
+
+TEST(Pipeline, CancelStopsAndALaterRunFinishes) {
+  Pipeline p;
+  p.setStudy(patellaStudy());
+  std::atomic<bool> cancel{true};
+  p.run({}, nullptr);  // segment and mesh once
+  PipelineOptions o = p.options();
+  o.sewing.maxGapMm = 4.0;
+  p.setOptions(o);
+  EXPECT_THROW(p.run({}, &cancel), Cancelled);
+  cancel = false;
+  p.run({}, &cancel);
+  EXPECT_TRUE(p.pieces().front()->report().valid());
+  EXPECT_EQ(runsOf(p, Stage::Sewing), 2u);
+}
+
+TEST(Pipeline, OneSliceFragmentsAreReportedNotMeshed) {
+  HuGrid ct;
+  ct.size = {20, 20, 6};
+  ct.voxels.assign(ct.count(), -1000.0f);
+  for (int k = 1; k < 5; ++k)
+    for (int j = 3; j < 12; ++j)
+      for (int i = 3; i < 12; ++i) ct.at(i, j, k) = 1200.0f;
+  for (int j = 14; j < 18; ++j)
+    for (int i = 14; i < 18; ++i) ct.at(i, j, 2) = 1200.0f;  // a one-slice plate
+  Study s;
+  s.ct = toItkImage(ct);
+  Pipeline p;
+  PipelineOptions o;
+  o.segmentation.minFragmentMm3 = 1;
+  p.setOptions(o);
+  p.setStudy(s);
+  p.run();
+  ASSERT_EQ(p.pieces().size(), 1u);
+  ASSERT_EQ(p.problems().size(), 1u);
+  EXPECT_NE(p.problems()[0].message.find("single slice"), std::string::npos) << p.problems()[0].message;
+  EXPECT_TRUE(p.pieces().front()->report().valid());
+}
+
+}  // namespace
+}  // namespace fm
