@@ -521,7 +521,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
         if (guard_.tryAdd(std::span<const Triangle>(&t, 1)))
           accepted.push_back(t);
         else
-          ++result_.counts.rejectedFills;
+          ++result_.counts.rejectedPatchTriangles;
       }
       addStep(SewKind::Patch, node, {static_cast<int>(p), -1}, -1, accepted, {}, 0.0);
     }

@@ -54,8 +54,11 @@ struct SewingCounts {
   std::size_t crossingFills = 0;     ///< gap strips closed although no tiling tried avoids
                                      ///< crossing a triangle of their slice pair
   std::size_t rejectedFills = 0;     ///< fills refused because a triangle would break manifoldness
-  std::size_t flatContours = 0;      ///< contours with no partner on either side (left out: a
-                                     ///< single-slice sliver bounds no volume)
+  std::size_t rejectedPatchTriangles = 0;  ///< patch triangles reusing a half-edge of an earlier
+                                           ///< one (a patch-stage defect; their hole is left to
+                                           ///< the fallback)
+  std::size_t flatContours = 0;            ///< contours with no partner on either side (left out: a
+                                           ///< single-slice sliver bounds no volume)
 
   std::size_t triangles(SewKind k) const { return trianglesByKind[static_cast<std::size_t>(k)]; }
   std::size_t steps(SewKind k) const { return stepsByKind[static_cast<std::size_t>(k)]; }
