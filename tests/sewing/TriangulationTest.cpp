@@ -3,11 +3,15 @@
 #include "core/sewing/ChainStrip.h"
 #include "core/sewing/EarClipping.h"
 #include "core/sewing/MinAreaTriangulation.h"
+#include "core/sewing/SlabHoles.h"
 #include "tests/sewing/ContourStacks.h"
 
 #include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace fm {
 namespace {
@@ -105,6 +109,35 @@ TEST(ChainStrip, UsesEveryChainEdgeOnceAndBothEndRungs) {
   EXPECT_EQ(6u, greedy->size());
   // Boundary of the strip: 4 + 2 chain edges and the 2 end rungs.
   EXPECT_EQ(8u, countBoundaryEdges(*tris));
+}
+
+TEST(SlabHoles, GapBesideOnePatchIsOneLoopOfBothChainsAndItsRungs) {
+  // Two octagons on slices 0 and 1 (ids 0..7 and 8..15); a patch sews lower 0..3 to upper 8..11.
+  std::vector<Vec2> octagon;
+  for (int i = 0; i < 8; ++i)
+    octagon.emplace_back(10 * std::cos(i * 0.785398), 10 * std::sin(i * 0.785398));
+  const PointCloud cloud = test::makeStackCloud({{0, octagon}, {1, octagon}}, {1, 1, 1});
+  const std::vector<PointId> lower{0, 1, 2, 3}, upper{8, 9, 10, 11};
+  const auto patch = tileChains(cloud, lower, upper, nullptr, 1000);
+  ASSERT_TRUE(patch);
+  const std::vector<int> owner(patch->size(), 0);
+  const std::vector<std::uint32_t> lo{0}, hi{1};
+  const std::vector<SlabHole> holes = findSlabHoles(cloud, 0, lo, hi, *patch, owner);
+  ASSERT_EQ(1u, holes.size());
+  EXPECT_TRUE(holes[0].closed);
+  EXPECT_EQ(std::vector<int>{0}, holes[0].patches);
+  // Lower chain 3 -> 4 -> ... -> 0 forward, rung up to 8, upper chain 8 -> 15 -> ... -> 11
+  // backward, rung down to 3.
+  std::vector<PointId> loop = holes[0].loop;
+  std::rotate(loop.begin(), std::find(loop.begin(), loop.end(), PointId{3}), loop.end());
+  EXPECT_EQ((std::vector<PointId>{3, 4, 5, 6, 7, 0, 8, 15, 14, 13, 12, 11}), loop);
+
+  // Below the first slice every contour is one whole loop, clockwise (a bottom cap).
+  const std::vector<SlabHole> below = findSlabHoles(cloud, -1, {}, lo, {}, {});
+  ASSERT_EQ(1u, below.size());
+  std::vector<PointId> cap = below[0].loop;
+  std::rotate(cap.begin(), std::find(cap.begin(), cap.end(), PointId{0}), cap.end());
+  EXPECT_EQ((std::vector<PointId>{0, 7, 6, 5, 4, 3, 2, 1}), cap);
 }
 
 }  // namespace
