@@ -1,7 +1,7 @@
 #include "Commands.h"
 
 #include "ParameterFlags.h"
-#include "StudySource.h"
+#include "core/pipeline/StudySource.h"
 #include "core/geometry/AtomicFile.h"
 #include "core/geometry/Error.h"
 #include "core/imaging/ContourExtraction.h"

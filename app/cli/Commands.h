@@ -12,6 +12,7 @@ void addPhantomCommand(CLI::App& app);
 void addSegmentCommand(CLI::App& app);
 void addContoursCommand(CLI::App& app);
 void addMeshCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
 
 /// Some pieces were meshed and exported, others not: exit code 3, documented in the README.
 class PartialResult : public std::runtime_error {

@@ -2,7 +2,7 @@
 // exported, with a JSON report whose keys are stable (later tools read them).
 #include "Commands.h"
 #include "ParameterFlags.h"
-#include "StudySource.h"
+#include "core/pipeline/StudySource.h"
 #include "core/compare/MarchingCubes.h"
 #include "core/geometry/AtomicFile.h"
 #include "core/geometry/Error.h"

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   fm::cli::addSegmentCommand(app);
   fm::cli::addContoursCommand(app);
   fm::cli::addMeshCommand(app);
+  fm::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

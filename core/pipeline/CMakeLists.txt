@@ -1,3 +1,3 @@
 fragmesh_add_library(pipeline
-  SOURCES FragmentMesher.cpp Parameters.cpp Pipeline.cpp PipelineOptions.cpp Stage.cpp
-  LINKS fragmesh::imaging fragmesh::sewing fragmesh::patches fragmesh::tetratree fragmesh::mesh)
+  SOURCES FragmentMesher.cpp Parameters.cpp Pipeline.cpp PipelineOptions.cpp Stage.cpp StudySource.cpp
+  LINKS fragmesh::imaging fragmesh::phantom fragmesh::sewing fragmesh::patches fragmesh::tetratree fragmesh::mesh)

@@ -1,4 +1,4 @@
-#include "StudySource.h"
+#include "core/pipeline/StudySource.h"
 
 #include "core/imaging/GridConversion.h"
 #include "core/phantom/Phantom.h"

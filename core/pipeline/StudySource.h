@@ -1,7 +1,7 @@
 #pragma once
 /// @file StudySource.h
-/// What the CLI accepts as INPUT: a DICOM folder, a volume file, or "phantom:KIND" (a synthetic
-/// phantom generated in memory, so every command runs with no data at hand).
+/// What the CLI and the viewer accept as INPUT: a DICOM folder, a volume file, or "phantom:KIND" (a
+/// synthetic phantom generated in memory, so every command runs with no data at hand).
 #include "core/imaging/ImageIO.h"
 
 #include <string>

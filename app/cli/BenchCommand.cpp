@@ -1,0 +1,167 @@
+// fragmesh-cli bench: measures the pipeline on one study, per stage and per piece, against VTK's
+// discrete flying edges on the same piece masks in the same process, and the live latencies the
+// viewer depends on. Prints a table and writes JSON. Numbers are measured, never asserted: tests
+// do not time anything.
+#include "Commands.h"
+#include "ParameterFlags.h"
+#include "core/pipeline/StudySource.h"
+#include "core/compare/MarchingCubes.h"
+#include "core/geometry/AtomicFile.h"
+#include "core/mesh/Export.h"
+#include "core/pipeline/Pipeline.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace fm::cli {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double peakRssBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) * 1024.0;  // Linux reports KiB
+}
+
+/// Re-runs the pipeline after @p change and returns the wall time of that run.
+template <typename Change>
+double latency(Pipeline& pipeline, Change change) {
+  PipelineOptions o = pipeline.options();
+  change(o);
+  pipeline.setOptions(o);
+  const auto start = Clock::now();
+  pipeline.run();
+  return since(start);
+}
+
+struct BenchFlags {
+  std::string input, labels, out;
+  int threads = 0;
+  std::vector<int> labelsWanted;
+  ParameterFlags params;
+};
+
+void runBench(const BenchFlags& flags) {
+  const auto t0 = Clock::now();
+  StudySource source = openStudy(flags.input, {});
+  LabelImage::Pointer given;
+  if (!flags.labels.empty()) given = loadLabelMap(flags.labels, source.study.ct.GetPointer());
+  const double loadSeconds = since(t0);
+  const auto size = source.study.ct->GetLargestPossibleRegion().GetSize();
+  const double inputBytes = double(size[0]) * double(size[1]) * double(size[2]) * sizeof(float);
+
+  Pipeline pipeline;
+  pipeline.setStudy(source.study, given);
+  PipelineOptions options = flags.params.options();
+  options.contours.labels = flags.labelsWanted;
+  pipeline.setOptions(options);
+  const auto t1 = Clock::now();
+  pipeline.run({}, nullptr, flags.threads);
+  const double pipelineSeconds = since(t1);
+
+  json j = {{"source", flags.input},
+            {"grid", {size[0], size[1], size[2]}},
+            {"input_bytes", inputBytes},
+            {"threads", flags.threads},
+            {"stages", {{"load", loadSeconds},
+                        {"segmentation", pipeline.seconds(Stage::Segmentation)},
+                        {"contours", pipeline.seconds(Stage::Contours)}}},
+            {"pipeline_wall_seconds", pipelineSeconds}};
+  StageSeconds sum{};
+  double oursTotal = 0, mcTotal = 0, exportTotal = 0;
+  std::size_t points = 0, triangles = 0, mcTriangles = 0;
+  const fs::path scratch = fs::temp_directory_path() / ("fragmesh-bench-" + std::to_string(::getpid()));
+  fs::create_directories(scratch);
+  std::printf("%5s %5s %8s %9s %9s %9s %9s %7s\n", "label", "piece", "points", "triangles", "MC tris",
+              "ours (s)", "MC (s)", "ratio");
+  for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
+    const FragmentMesher& m = *pipeline.pieces()[i];
+    double ours = pipeline.contourSeconds(i);
+    for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing}) ours += m.seconds()[index(s)];
+    for (std::size_t s = 0; s < kStageCount; ++s) sum[s] += m.seconds()[s];
+    const auto te = Clock::now();
+    exportMesh(m.cloud(), m.sewing().soup, scratch / "piece.stl", {});
+    const double exportSeconds = since(te);
+    const McSurface mc = marchingCubes(pipeline.mask(i), m.cloud().frame);
+    oursTotal += ours;
+    mcTotal += mc.seconds;
+    exportTotal += exportSeconds;
+    points += m.cloud().size();
+    triangles += m.sewing().soup.size();
+    mcTriangles += mc.triangles.size();
+    j["pieces"].push_back({{"label", m.contours().label},
+                           {"piece", m.contours().piece},
+                           {"contour_points", m.cloud().size()},
+                           {"triangles", m.sewing().soup.size()},
+                           {"mc_triangles", mc.triangles.size()},
+                           {"contours_seconds", pipeline.contourSeconds(i)},
+                           {"tree_seconds", m.seconds()[index(Stage::Tree)]},
+                           {"clusters_seconds", m.seconds()[index(Stage::Clusters)]},
+                           {"patches_seconds", m.seconds()[index(Stage::Patches)]},
+                           {"sewing_seconds", m.seconds()[index(Stage::Sewing)]},
+                           {"validation_seconds", m.seconds()[index(Stage::Validation)]},
+                           {"export_seconds", exportSeconds},
+                           {"ours_seconds", ours},
+                           {"mc_seconds", mc.seconds},
+                           {"ratio_to_mc", mc.seconds > 0 ? ours / mc.seconds : 0.0},
+                           {"valid", m.report().valid()}});
+    std::printf("%5d %5d %8zu %9zu %9zu %9.4f %9.4f %7.2f\n", m.contours().label, m.contours().piece, m.cloud().size(),
+                m.sewing().soup.size(), mc.triangles.size(), ours, mc.seconds, mc.seconds > 0 ? ours / mc.seconds : 0.0);
+  }
+  fs::remove_all(scratch);
+  for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing, Stage::Validation})
+    j["stages"][toString(s)] = sum[index(s)];
+  j["stages"]["export"] = exportTotal;
+
+  // Live latencies: what a slider move in the viewer costs.
+  const double resew = latency(pipeline, [](PipelineOptions& o) { o.sewing.maxGapMm += 0.5; });
+  const double repatch = latency(pipeline, [](PipelineOptions& o) { o.patches.finishFactor += 0.25; });
+  const double recluster = latency(pipeline, [&](PipelineOptions& o) {
+    o.clusterDistanceMm = (o.clusterDistanceMm > 0 ? o.clusterDistanceMm : pipeline.pieces().front()->clusterDistanceMm()) + 0.5;
+  });
+  const double retree = latency(pipeline, [](PipelineOptions& o) { o.tree.maxLeafPoints += 100; });
+  j["latency_seconds"] = {{"resew", resew}, {"repatch", repatch}, {"recluster", recluster}, {"remesh_from_contours", retree}};
+  j["totals"] = {{"contour_points", points},
+                 {"triangles", triangles},
+                 {"mc_triangles", mcTriangles},
+                 {"ours_seconds", oursTotal},
+                 {"mc_seconds", mcTotal},
+                 {"ratio_to_mc", mcTotal > 0 ? oursTotal / mcTotal : 0.0},
+                 {"seconds_per_point", points ? oursTotal / double(points) : 0.0},
+                 {"peak_rss_bytes", peakRssBytes()},
+                 {"peak_rss_over_input", peakRssBytes() / inputBytes}};
+  std::printf("total: %zu points, %zu triangles (MC %zu, %.2fx), ours %.3f s vs MC %.3f s (ratio %.2f), %.2f us/point\n",
+              points, triangles, mcTriangles, mcTriangles ? double(triangles) / double(mcTriangles) : 0.0, oursTotal,
+              mcTotal, mcTotal > 0 ? oursTotal / mcTotal : 0.0, points ? 1e6 * oursTotal / double(points) : 0.0);
+  std::printf("latency: re-sew %.1f ms, re-patch %.1f ms, re-cluster %.1f ms, re-mesh from contours %.1f ms\n",
+              1e3 * resew, 1e3 * repatch, 1e3 * recluster, 1e3 * retree);
+  std::printf("peak memory %.0f MiB = %.2fx the input volume (%.0f MiB as float)\n", peakRssBytes() / 1048576,
+              peakRssBytes() / inputBytes, inputBytes / 1048576);
+  if (!flags.out.empty())
+    writeFileAtomically(flags.out, [&](std::ostream& out) { out << j.dump(1) << "\n"; }, {flags.input});
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("bench", "Measure every stage, the live latencies and marching cubes on one study");
+  auto flags = std::make_shared<BenchFlags>();
+  cmd->add_option("INPUT", flags->input, "DICOM folder, volume file or phantom:KIND")->required();
+  cmd->add_option("--labels", flags->labels, "label map to use instead of segmenting");
+  cmd->add_option("--json", flags->out, "JSON file to write the measurements to");
+  cmd->add_option("--label", flags->labelsWanted, "only these labels (repeatable)");
+  cmd->add_option("--threads", flags->threads, "worker threads for the pieces (0 = all cores)")->capture_default_str();
+  flags->params.add(*cmd);
+  cmd->callback([flags] { runBench(*flags); });
+}
+
+}  // namespace fm::cli
