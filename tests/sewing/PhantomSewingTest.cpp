@@ -78,9 +78,12 @@ TEST_P(PhantomSewing, EveryFragmentIsClosedManifoldOutwardAndFreeOfIntersections
 // slices and the patch stage's strips cross each other (patch-patch pairs), which the sewing
 // fills then meet; the long bone's shaft gets patch triangles that reuse a half-edge (refused by
 // the guard, counted in rejectedPatchTriangles) and keeps a non-manifold fallback closing.
-// Mixed: its two small tibia fragments close but keep one non-manifold vertex each. Enable these
-// when the slice-pair crossing check (DESIGN.md, "Slice pairs are the unit of correctness") and
-// a pinch-vertex check are in.
+// Mixed: its two small tibia fragments close but keep one non-manifold vertex each: in
+// tibia-proximal a patch fans a 4-point island contour to one point of the next slice (a cone
+// touching the surface at that point); in tibia-distal a point with two patch fans (one per
+// branch) gets its two gaps paired wrongly by the rotation key in SlabHoles.cpp, so each fan closes
+// on itself. Enable these when the slice-pair crossing check (DESIGN.md, "Slice pairs are the unit
+// of correctness") and an angular pinch-vertex order are in.
 TEST(PhantomSewingKnownGaps, DISABLED_LongBone) {
   expectEveryFragmentValid(PhantomKind::LongBone);
 }
