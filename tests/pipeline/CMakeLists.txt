@@ -1,3 +1,6 @@
 fragmesh_add_test(test_pipeline
   SOURCES PipelineTest.cpp ParametersTest.cpp
   LINKS fragmesh::pipeline fragmesh::phantom LABELS unit)
+fragmesh_add_test(test_pipeline_realdata
+  SOURCES RealDataMeshTest.cpp
+  LINKS fragmesh::pipeline LABELS realdata)
