@@ -1,5 +1,6 @@
 // fragmesh-cli: the headless FragMesh. Every error reaches the user here, once, as one message.
 #include "Commands.h"
+#include "Version.h"
 
 #include "core/geometry/Error.h"
 
@@ -9,7 +10,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"FragMesh: compact, closed triangle meshes of bone fragments from CT"};
-  app.set_version_flag("--version", std::string("fragmesh-cli ") + FRAGMESH_VERSION);
+  app.set_version_flag("--version", fm::versionText("fragmesh-cli"));
   app.require_subcommand(1);
   fm::cli::addInfoCommand(app);
   fm::cli::addPhantomCommand(app);
