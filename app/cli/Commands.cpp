@@ -178,7 +178,7 @@ void addSegmentCommand(CLI::App& app) {
     std::vector<fs::path> inputs = {flags->input};
     if (!flags->truth.empty()) inputs.emplace_back(flags->truth);
     if (!flags->out.empty()) {
-      refuseToOverwrite(flags->out, inputs);
+      refuseProtectedTarget(flags->out, inputs);
       writeImage(*l.labels, flags->out);
     }
     if (!flags->report.empty()) writeJson(flags->report, report, inputs);
@@ -204,7 +204,7 @@ void addContoursCommand(CLI::App& app) {
     options.contours.labels = flags->labelsWanted;
     std::vector<fs::path> inputs = {flags->input};
     if (!flags->labels.empty()) inputs.emplace_back(flags->labels);
-    refuseToOverwrite(flags->out, inputs);
+    refuseProtectedTarget(flags->out, inputs);
     Labelled l = labelStudy(flags->input, flags->labels, flags->series, options.segmentation);
     const std::vector<FragmentContours> all = extractContours(*l.labels, options.contours);
     json j = {{"source", flags->input}, {"frame", "LPS"}, {"unit", "mm"}, {"grid", gridJson(*l.source.study.ct)}};

@@ -3,65 +3,147 @@
 #include "core/geometry/Error.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <random>
+#include <sstream>
+#include <string>
 #include <system_error>
 
 namespace fm {
+namespace {
+
 namespace fs = std::filesystem;
 
-void refuseToOverwrite(const fs::path& target, const std::vector<fs::path>& protectedPaths) {
-  std::error_code ec;
-  if (!fs::exists(target, ec)) return;
-  for (const fs::path& p : protectedPaths) {
-    if (fs::exists(p, ec) && fs::equivalent(target, p, ec))
-      throw InputError("refusing to overwrite '" + target.string() +
-                       "': it is one of the inputs; choose another output path");
+std::string describe(int error) {
+  switch (error) {
+    case ENOSPC:
+      return "the disk is full (" + std::string(std::strerror(error)) + ")";
+    case EDQUOT:
+      return "the disk quota is exceeded (" + std::string(std::strerror(error)) + ")";
+    case EACCES:
+    case EPERM:
+      return "permission denied: choose a folder you can write to";
+    case EROFS:
+      return "the file system is read-only";
+    case ENOENT:
+      return "the folder does not exist";
+    case ENOTDIR:
+      return "a part of the path is not a folder";
+    case EISDIR:
+      return "a folder of that name exists";
+    default:
+      return std::strerror(error);
   }
 }
 
-void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
-                         const std::vector<fs::path>& protectedPaths) {
-  refuseToOverwrite(path, protectedPaths);
-  const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  if (!fs::is_directory(folder))
-    throw IoError("cannot write '" + path.string() + "': folder '" + folder.string() + "' does not exist");
-  std::random_device rd;
-  const fs::path tmp = folder / ("." + path.filename().string() + ".part" + std::to_string(rd() % 1000000));
-  auto fail = [&](const std::string& why) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw IoError("cannot write '" + path.string() + "': " + why);
-  };
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(std::strerror(errno));
-    try {
-      write(out);
-    } catch (...) {
-      out.close();
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw;
-    }
-    out.flush();
-    if (!out) fail("write failed (disk full?)");
-  }
-  // Flush to disk before the rename, so a crash cannot leave an empty file under the final name.
-  const int fd = ::open(tmp.c_str(), O_RDONLY);
-  if (fd < 0 || ::fsync(fd) != 0) {
-    const std::string why = std::strerror(errno);
-    if (fd >= 0) ::close(fd);
-    fail(why);
-  }
-  ::close(fd);
+[[noreturn]] void fail(const fs::path& target, const std::string& what, int error) {
+  throw IoError("cannot write " + target.string() + ": " + what + ": " + describe(error));
+}
+
+fs::path canonicalOrSelf(const fs::path& p) {
   std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) fail(ec.message());
+  fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
+  return ec ? p.lexically_normal() : c;
+}
+
+// Owns the temporary file until it has been renamed into place.
+class TempFile {
+ public:
+  TempFile(const fs::path& target) : target_(target) {
+    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::string pattern = (folder / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+    fd_ = ::mkostemp(pattern.data(), O_CLOEXEC);
+    if (fd_ < 0) fail(target, "cannot create a file in folder " + folder.string(), errno);
+    path_ = pattern;
+    // mkstemp creates the file private; a mesh is meant to be shared like any document.
+    ::fchmod(fd_, 0644);
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  ~TempFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!path_.empty()) ::unlink(path_.c_str());
+  }
+
+  int fd() const { return fd_; }
+
+  void closeOrThrow() {
+    const int fd = fd_;
+    fd_ = -1;
+    if (::fsync(fd) != 0) {
+      const int error = errno;
+      ::close(fd);
+      fail(target_, "cannot flush the data to disk", error);
+    }
+    if (::close(fd) != 0) fail(target_, "cannot finish writing", errno);
+  }
+
+  void renameOrThrow() {
+    if (::rename(path_.c_str(), target_.c_str()) != 0) {
+      fail(target_, "cannot replace the file", errno);
+    }
+    path_.clear();
+  }
+
+ private:
+  fs::path target_;
+  fs::path path_;
+  int fd_ = -1;
+};
+
+void syncFolder(const fs::path& target) {
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;  // the rename is done; a folder that cannot be synced costs durability only
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void refuseProtectedTarget(const fs::path& target, const std::vector<fs::path>& protectedPaths) {
+  const fs::path canonicalTarget = canonicalOrSelf(target);
+  for (const fs::path& p : protectedPaths) {
+    std::error_code ec;
+    const bool sameFile =
+        fs::exists(target, ec) && fs::exists(p, ec) && fs::equivalent(target, p, ec);
+    if (sameFile || canonicalOrSelf(p) == canonicalTarget) {
+      throw InputError("refusing to write " + target.string() + ": it is the input file " +
+                       p.string() + "; choose another output name");
+    }
+  }
+}
+
+void writeFileAtomically(const fs::path& target, std::string_view bytes,
+                         const AtomicWriteOptions& options) {
+  refuseProtectedTarget(target, options.protectedPaths);
+  TempFile temp(target);
+  const auto write = options.write ? options.write : [](int fd, const void* data, std::size_t n) {
+    return ::write(fd, data, n);
+  };
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = write(temp.fd(), bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail(target, "writing failed", errno);
+    if (n == 0) fail(target, "writing failed", ENOSPC);  // no progress: the device is full
+    done += static_cast<std::size_t>(n);
+  }
+  temp.closeOrThrow();
+  temp.renameOrThrow();
+  syncFolder(target);
+}
+
+void writeFileAtomically(const fs::path& target, const std::function<void(std::ostream&)>& write,
+                         const std::vector<fs::path>& protectedPaths) {
+  std::ostringstream content;
+  write(content);
+  AtomicWriteOptions options;
+  options.protectedPaths = protectedPaths;
+  writeFileAtomically(target, content.str(), options);
 }
 
 }  // namespace fm

@@ -1,24 +1,42 @@
 #pragma once
 /// @file AtomicFile.h
-/// Writing a file so that readers see either the old file or the complete new one, never a
-/// half-written one: the content goes to a temporary in the same folder, is flushed to disk, and
-/// is renamed over the target. On any failure the temporary is removed and IoError names the cause.
+/// Replace a file all at once or not at all: a crash, a full disk or a refused rename never
+/// leaves a half-written mesh under the name the user asked for, nor a stray temporary file.
+#include <sys/types.h>
+
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <ostream>
+#include <string_view>
 #include <vector>
 
 namespace fm {
 
-/// Writes through @p write into @p path atomically.
-/// @param protectedPaths  files that must never be overwritten (the user's inputs); naming one of
-///                        them as @p path throws InputError before anything is written.
-/// @throws IoError (folder missing or unwritable, disk full) / InputError (protected target)
-void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write,
-                         const std::vector<std::filesystem::path>& protectedPaths = {});
+struct AtomicWriteOptions {
+  /// Files that must never be replaced (the study's inputs). Compared as canonical paths (and as
+  /// the same file when both exist), so "./a/../ct.nii" and hard links are recognised too.
+  std::vector<std::filesystem::path> protectedPaths;
+  /// The low-level write, with ::write's contract. Tests replace it to simulate a full disk.
+  std::function<ssize_t(int fd, const void* data, std::size_t size)> write;
+};
 
-/// Throws InputError when @p target is (after resolving links) one of @p protectedPaths.
-void refuseToOverwrite(const std::filesystem::path& target,
-                       const std::vector<std::filesystem::path>& protectedPaths);
+/// Writes @p bytes to @p target: into a new temporary file in the target's folder, flushed with
+/// fsync, then renamed over @p target (atomic on POSIX file systems); the folder is synced after.
+/// @throws InputError when @p target is one of options.protectedPaths.
+/// @throws IoError naming @p target and the cause (folder missing or unwritable, disk full,
+///   target is a folder, ...). The temporary file is removed and an existing @p target is left
+///   as it was.
+void writeFileAtomically(const std::filesystem::path& target, std::string_view bytes,
+                         const AtomicWriteOptions& options = {});
+
+/// @throws InputError when @p target names the same file as one of @p protectedPaths.
+void refuseProtectedTarget(const std::filesystem::path& target,
+                           const std::vector<std::filesystem::path>& protectedPaths);
+
+/// Convenience for text formats: @p write streams the content, which is then written as above.
+void writeFileAtomically(const std::filesystem::path& target,
+                         const std::function<void(std::ostream&)>& write,
+                         const std::vector<std::filesystem::path>& protectedPaths = {});
 
 }  // namespace fm

@@ -1,6 +1,6 @@
 fragmesh_add_library(mesh
   SOURCES Predicates.cpp TriangleIntersection.cpp SelfIntersection.cpp EdgeTable.cpp
-          Validate.cpp MeshConversion.cpp TriangleTree.cpp Distance.cpp AtomicFile.cpp Export.cpp
+          Validate.cpp MeshConversion.cpp TriangleTree.cpp Distance.cpp Export.cpp
   LINKS fragmesh::geometry OpenMeshCore)
 # The expansion arithmetic of the exact predicates relies on every sum and product being rounded
 # on its own; a contraction into a fused multiply-add would silently break it.

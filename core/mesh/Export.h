@@ -1,11 +1,11 @@
 #pragma once
 /// @file Export.h
 /// Writing a fragment mesh for other programs: binary STL, binary PLY, OBJ and VTK XML PolyData.
-/// Every export is atomic (core/mesh/AtomicFile.h) and never replaces an input file.
+/// Every export is atomic (core/geometry/AtomicFile.h) and never replaces an input file.
 /// The writers are our own rather than OpenMesh::IO's: they must write the whole file to memory
 /// first (for the atomic replace), state the patient frame, keep float64 coordinates in PLY and
 /// OBJ, and carry the named provenance properties; the tests read every file back with OpenMesh.
-#include "core/mesh/AtomicFile.h"
+#include "core/geometry/AtomicFile.h"
 #include "core/mesh/MeshTypes.h"
 #include "core/mesh/TriangleSoup.h"
 

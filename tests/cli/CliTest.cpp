@@ -92,7 +92,7 @@ TEST_F(Cli, NeverWritesOverAnInput) {
   const auto before = fs::file_size(path("ct.nii.gz"));
   const Result r = cli("segment " + path("ct.nii.gz") + " --out " + path("ct.nii.gz"));
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find("refusing to overwrite"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("refusing to write"), std::string::npos) << r.output;
   EXPECT_EQ(fs::file_size(path("ct.nii.gz")), before);
 }
 
