@@ -3,13 +3,20 @@
 # installed programs from there: fragmesh-cli --version and a phantom mesh; the viewer (when
 # packaged) under Xvfb in its --screenshots mode, which opens a study, meshes it, saves one PNG
 # per view mode and quits.
-#   packaging/check-deb.sh [BUILD_DIR]     (default build/pkg; configured beforehand, e.g.
-#   cmake -S . -B build/pkg -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+#   packaging/check-deb.sh [BUILD_DIR]
+# BUILD_DIR (default build/pkg) may be an existing build, e.g. build/release after
+# scripts/test.sh; a folder with no CMakeCache.txt is configured first (RelWithDebInfo, no tests).
 # Exit status 0 when every check passed; the first failed check stops it with status 1.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=$(cd "${1:-$root/build/pkg}" && pwd)
+build=${1:-$root/build/pkg}
 jobs=${FRAGMESH_JOBS:-2}
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  echo "== configuring $build"
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DFRAGMESH_BUILD_TESTS=OFF -DFRAGMESH_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+build=$(cd "$build" && pwd)
 
 fail() { echo "check-deb: FAIL: $*" >&2; exit 1; }
 step() { echo "== $*"; }
