@@ -57,7 +57,10 @@ void runMesh(const MeshFlags& flags) {
   if (flags.frame != "lps" && flags.frame != "ras") throw InputError("--frame must be lps or ras");
   std::vector<fs::path> inputs = {flags.input};
   if (!flags.labels.empty()) inputs.emplace_back(flags.labels);
-  fs::create_directories(flags.out);
+  std::error_code ec;
+  fs::create_directories(flags.out, ec);
+  if (ec || !fs::is_directory(flags.out))
+    throw IoError("cannot create the output folder '" + flags.out + "': " + (ec ? ec.message() : "a file is in the way"));
 
   LoadOptions load;
   if (!flags.series.empty()) load.seriesUid = flags.series;

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 
@@ -42,6 +43,20 @@ std::string lowerExtension(const fs::path& path) {
   return dot == std::string::npos ? std::string() : name.substr(dot);
 }
 
+/// NRRD allows "nan" for an unknown spacing, which ITK silently replaces by 1 mm: refuse it, since
+/// every length FragMesh reports would be wrong.
+void refuseUnknownNrrdSpacing(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line) && !line.empty()) {
+    std::string lower = line;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+    if ((lower.starts_with("spacings:") || lower.starts_with("space directions:")) && lower.find("nan") != std::string::npos)
+      throw InputError("'" + path.string() + "' has an unknown (NaN) voxel spacing in its header ('" + line +
+                       "'); set the real spacing in mm");
+  }
+}
+
 /// Reads the header only, so bad geometry and oversized volumes are refused before allocation.
 itk::ImageIOBase::Pointer readHeader(const fs::path& path) {
   registerImageIo();
@@ -55,6 +70,7 @@ itk::ImageIOBase::Pointer readHeader(const fs::path& path) {
   if (!io)
     throw InputError("'" + path.string() + "' could not be read as " + ext +
                      " (the file is corrupt, truncated or not of that format)");
+  if (ext == ".nrrd" || ext == ".nhdr") refuseUnknownNrrdSpacing(path);
   io->SetFileName(path.string());
   try {
     io->ReadImageInformation();
