@@ -1,0 +1,5 @@
+add_executable(fragmesh main.cpp)
+target_link_libraries(fragmesh PRIVATE fragmesh::ui)
+target_compile_definitions(fragmesh PRIVATE FRAGMESH_VERSION="${PROJECT_VERSION}")
+fragmesh_configure_target(fragmesh)
+vtk_module_autoinit(TARGETS fragmesh MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,209 @@
+// The viewer on the patella phantom: the fragment list, the sewing replay, stage-wise re-runs,
+// picking and isolation, workspace and export, and image regressions of four view modes.
+#include "ImageCompare.h"
+
+#include "core/pipeline/Parameters.h"
+#include "ui/FragmentTable.h"
+#include "ui/Isolation.h"
+#include "ui/LayerPanel.h"
+#include "ui/MainWindow.h"
+#include "ui/MeshExport.h"
+#include "ui/MeshView.h"
+#include "ui/SliceView.h"
+#include "ui/SurfaceFormat.h"
+#include "ui/VtkWidget.h"
+#include "ui/Workspace.h"
+
+#include <QApplication>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <filesystem>
+#include <memory>
+
+using namespace fm;
+using namespace fm::ui;
+
+class ViewerTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> window_;
+
+  const FragmentMesher& piece0() { return *window_->document().pipeline().pieces().at(0); }
+
+  /// Shows exactly @p layers, from the standard camera, and returns the 3D view's pixels.
+  QImage render3d(std::initializer_list<Layer> layers) {
+    MeshView& view = window_->meshView();
+    for (std::size_t i = 0; i < kLayerCount; ++i) view.setLayerVisible(Layer(i), false);
+    for (Layer l : layers) view.setLayerVisible(l, true);
+    view.resetCamera();
+    QApplication::processEvents();
+    return view.vtkWidget()->grabFramebuffer();
+  }
+
+ private slots:
+  void initTestCase() {
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1280, 800);
+    // Fixed pixel sizes keep the image baselines independent of the docks' layout.
+    window_->meshView().vtkWidget()->setFixedSize(480, 360);
+    window_->sliceView().setFixedSize(360, 360);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_->controller().open("phantom:patella");
+    QVERIFY(window_->controller().waitForIdle());
+    QVERIFY(window_->document().hasResults());
+    QApplication::processEvents();
+  }
+
+  void cleanupTestCase() { window_.reset(); }
+
+  void openPatella() {
+    const Pipeline& p = window_->document().pipeline();
+    QVERIFY(!p.pieces().empty());
+    FragmentTable& table = window_->fragmentTable();
+    QCOMPARE(table.rowCount(), int(p.pieces().size()));
+    for (int row = 0; row < table.rowCount(); ++row) {
+      const FragmentMesher& m = *p.pieces()[std::size_t(row)];
+      QCOMPARE(table.item(row, FragmentTable::Label)->text(), QString::number(m.contours().label));
+      QCOMPARE(table.item(row, FragmentTable::Triangles)->text(),
+               QString::number(m.sewing().soup.size()));
+      QCOMPARE(table.item(row, FragmentTable::Closed)->text(), m.report().closed ? "yes" : "no");
+      QCOMPARE(table.item(row, FragmentTable::Manifold)->text(),
+               m.report().manifold ? "yes" : "no");
+    }
+    // The patella phantom meshes into one closed, manifold fragment.
+    QVERIFY(piece0().report().closed);
+    QVERIFY(piece0().report().manifold);
+  }
+
+  void sewingReplayEnd() {
+    QSlider* slider = window_->layerPanel().stepSlider();
+    const SewingResult& s = piece0().sewing();
+    QCOMPARE(slider->maximum(), int(s.steps.size()) - 1);
+    slider->setValue(0);
+    QCOMPARE(window_->meshView().shownCount(Layer::Sewing), s.steps[0].end);
+    slider->setValue(slider->maximum());
+    QVERIFY(window_->meshView().layerVisible(Layer::Sewing));
+    QCOMPARE(window_->meshView().shownCount(Layer::Sewing), s.soup.size());
+  }
+
+  void sewingThresholdReRunsOnlySewing() {
+    const Pipeline& p = window_->document().pipeline();
+    const auto before = piece0().runs();
+    const std::size_t segmentations = p.runs(Stage::Segmentation),
+                      contours = p.runs(Stage::Contours);
+    const double gap = findParameter("sewing.max_gap_mm")->get(window_->controller().options());
+    window_->controller().setParameter("sewing.max_gap_mm", gap + 0.5);
+    QVERIFY(window_->controller().waitForIdle());
+    const auto after = piece0().runs();
+    QCOMPARE(p.runs(Stage::Segmentation), segmentations);
+    QCOMPARE(p.runs(Stage::Contours), contours);
+    for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches})
+      QCOMPARE(after[index(s)], before[index(s)]);
+    QCOMPARE(after[index(Stage::Sewing)], before[index(Stage::Sewing)] + 1);
+    QCOMPARE(after[index(Stage::Validation)], before[index(Stage::Validation)] + 1);
+  }
+
+  void pickIsolatesCone() {
+    MeshView& view = window_->meshView();
+    render3d({Layer::Mesh});
+    // A click in the middle of the view hits the fragment and selects the leaf there.
+    QVERIFY(view.pickAt(240, 180));
+    QVERIFY(view.selection().has_value());
+    QCOMPARE(view.selection()->piece, 0);
+    const TetraTree& tree = piece0().tree();
+    const TriangleSoup& soup = piece0().sewing().soup;
+    const NodeId leaf = view.selection()->leaf;
+    QVERIFY(tree.node(leaf).isLeaf());
+
+    view.setIsolate(true);
+    std::vector<std::size_t> expected;
+    for (std::size_t t = 0; t < soup.size(); ++t)
+      if (soup.cone[t] == int(leaf)) expected.push_back(t);
+    QVERIFY(!expected.empty());
+    QCOMPARE(view.isolated(), expected);
+    QCOMPARE(view.shownCount(Layer::Mesh), expected.size());
+
+    // One level up: every triangle made in the parent cone or any of its descendants.
+    view.setLod(1);
+    const NodeId parent = tree.node(leaf).level > 1 ? tree.node(leaf).parent : leaf;
+    QCOMPARE(view.selectedNode(), parent);
+    std::vector<std::size_t> wider;
+    for (std::size_t t = 0; t < soup.size(); ++t) {
+      for (NodeId n = NodeId(soup.cone[t]); soup.cone[t] >= 0 && n != kNoNode;
+           n = tree.node(n).parent) {
+        if (n == parent) {
+          wider.push_back(t);
+          break;
+        }
+      }
+    }
+    QCOMPARE(view.isolated(), wider);
+    QVERIFY(wider.size() >= expected.size());
+    view.setLod(0);
+    view.setIsolate(false);
+    QCOMPARE(view.shownCount(Layer::Mesh), soup.size());
+  }
+
+  void workspaceRoundTrip() {
+    QTemporaryDir dir;
+    const std::filesystem::path path = (dir.path() + "/w.json").toStdString();
+    window_->controller().setParameter("patches.finish_factor", 2.5);
+    QVERIFY(window_->controller().waitForIdle());
+    window_->saveWorkspaceTo(path);
+    const Workspace w = loadWorkspace(path);
+    QCOMPARE(QString::fromStdString(w.input), QString("phantom:patella"));
+    for (const Parameter& p : parameters())
+      QCOMPARE(p.get(w.options), p.get(window_->controller().options()));
+    QVERIFY(w.camera.has_value());
+  }
+
+  void exportAll() {
+    QTemporaryDir dir;
+    const Pipeline& p = window_->document().pipeline();
+    const auto files = exportPieces(p, {0}, dir.path().toStdString(), MeshFormat::Stl, Frame::Lps);
+    QCOMPARE(files.size(), std::size_t(1));
+    // Binary STL: 80-byte header, a count, 50 bytes per triangle.
+    QCOMPARE(std::filesystem::file_size(files[0]), 84 + 50 * piece0().sewing().soup.size());
+  }
+
+  void imageSlices() {
+    SliceView& slices = window_->sliceView();
+    slices.setAxis(SliceAxis::Axial);
+    slices.setSlice(slices.sliceCount() / 2);
+    slices.setWindowLevel(bonePreset());
+    slices.setShowInner(true);
+    QVERIFY(slices.shownContours() > 0);
+    const QString why = checkAgainstBaseline(slices.grab().toImage(), "slices");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+
+  void imageConesLevel1() {
+    window_->meshView().setConeLevel(1);
+    const QString why =
+        checkAgainstBaseline(render3d({Layer::Cones, Layer::Points}), "cones-level1");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+
+  void imagePatches() {
+    const QString why = checkAgainstBaseline(render3d({Layer::Patches}), "patches");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+
+  void imageMesh() {
+    const QString why = checkAgainstBaseline(render3d({Layer::Mesh}), "mesh");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+};
+
+int main(int argc, char** argv) {
+  setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  ViewerTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "ViewerTest.moc"

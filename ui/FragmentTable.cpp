@@ -1,0 +1,74 @@
+#include "ui/FragmentTable.h"
+
+#include <QColorDialog>
+#include <QHeaderView>
+
+namespace fm::ui {
+namespace {
+
+QTableWidgetItem* readOnly(const QString& text) {
+  auto* item = new QTableWidgetItem(text);
+  item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
+  return item;
+}
+
+}  // namespace
+
+FragmentTable::FragmentTable(Document& document, QWidget* parent)
+    : QTableWidget(parent), document_(document) {
+  setColumnCount(ColumnCount);
+  setHorizontalHeaderLabels({tr("Show"), tr("Colour"), tr("Label"), tr("Piece"), tr("Voxels"),
+                             tr("Triangles"), tr("Closed"), tr("Manifold")});
+  verticalHeader()->hide();
+  horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  setSelectionBehavior(QAbstractItemView::SelectRows);
+  setSelectionMode(QAbstractItemView::SingleSelection);
+  setToolTip(tr("Double-click a colour to change it; select a row to replay its sewing"));
+
+  connect(&document_, &Document::resultsChanged, this, &FragmentTable::rebuild);
+  connect(this, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+    if (filling_ || item->column() != Visible) return;
+    document_.setPieceVisible(std::size_t(item->row()), item->checkState() == Qt::Checked);
+  });
+  connect(this, &QTableWidget::cellDoubleClicked, this, [this](int row, int column) {
+    if (column != Color) return;
+    const QColor c = QColorDialog::getColor(document_.style(std::size_t(row)).color, this);
+    if (c.isValid()) document_.setPieceColor(std::size_t(row), c);
+  });
+  connect(&document_, &Document::styleChanged, this, [this](std::size_t piece) {
+    if (int(piece) >= rowCount()) return;
+    filling_ = true;
+    item(int(piece), Color)->setBackground(document_.style(piece).color);
+    filling_ = false;
+  });
+  connect(this, &QTableWidget::itemSelectionChanged, this, [this] {
+    if (!filling_ && currentRow() >= 0) document_.setCurrentPiece(currentRow());
+  });
+}
+
+void FragmentTable::rebuild() {
+  filling_ = true;
+  const auto& pieces = document_.pipeline().pieces();
+  setRowCount(int(pieces.size()));
+  for (int row = 0; row < int(pieces.size()); ++row) {
+    const FragmentMesher& m = *pieces[std::size_t(row)];
+    const PieceStyle& style = document_.style(std::size_t(row));
+    auto* show = new QTableWidgetItem;
+    show->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable | Qt::ItemIsSelectable);
+    show->setCheckState(style.visible ? Qt::Checked : Qt::Unchecked);
+    setItem(row, Visible, show);
+    auto* color = readOnly({});
+    color->setBackground(style.color);
+    setItem(row, Color, color);
+    setItem(row, Label, readOnly(QString::number(m.contours().label)));
+    setItem(row, Piece, readOnly(QString::number(m.contours().piece)));
+    setItem(row, Voxels, readOnly(QString::number(m.contours().voxels)));
+    setItem(row, Triangles, readOnly(QString::number(m.sewing().soup.size())));
+    setItem(row, Closed, readOnly(m.report().closed ? tr("yes") : tr("no")));
+    setItem(row, Manifold, readOnly(m.report().manifold ? tr("yes") : tr("no")));
+  }
+  if (document_.currentPiece() >= 0) selectRow(document_.currentPiece());
+  filling_ = false;
+}
+
+}  // namespace fm::ui

@@ -1,0 +1,24 @@
+#pragma once
+/// @file Isolation.h
+/// Which triangles belong to a tetra-cone: the viewer's "isolate" and its picking, kept free of
+/// Qt and VTK so that tests can check them against the soup directly.
+#include "core/mesh/TriangleSoup.h"
+#include "core/tetratree/TetraTree.h"
+
+#include <vector>
+
+namespace fm::ui {
+
+/// The ancestor @p up levels above @p node (stopping at the root cones: level 1).
+NodeId ancestorOf(const TetraTree& tree, NodeId node, int up);
+
+/// True when @p node is @p ancestor or lies below it.
+bool isWithin(const TetraTree& tree, NodeId node, NodeId ancestor);
+
+/// Indices of the soup's triangles made at @p cone or below it: a patch triangle carries its leaf,
+/// a sewing triangle the node whose step made it, so walking up from a triangle's cone finds
+/// whether it was made inside the selection. Triangles with no cone (-1) belong to none.
+std::vector<std::size_t> trianglesOfCone(const TetraTree& tree, const TriangleSoup& soup,
+                                         NodeId cone);
+
+}  // namespace fm::ui

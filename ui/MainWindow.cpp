@@ -1,0 +1,400 @@
+#include "ui/MainWindow.h"
+
+#include "core/imaging/ImageIO.h"
+#include "core/phantom/PhantomKind.h"
+#include "ui/FragmentTable.h"
+#include "ui/LayerPanel.h"
+#include "ui/MeshExport.h"
+#include "ui/MeshView.h"
+#include "ui/SliceView.h"
+#include "ui/TuningPanel.h"
+#include "ui/VtkWidget.h"
+#include "ui/Workspace.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSlider>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+namespace fm::ui {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle(tr("FragMesh"));
+  controller_ = new Controller(document_, this);
+
+  auto* splitter = new QSplitter(Qt::Horizontal, this);
+  meshView_ = new MeshView(document_, splitter);
+  sliceView_ = new SliceView(document_);
+  splitter->addWidget(meshView_);
+  splitter->addWidget(buildSlicePane());
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 2);
+  splitter->setSizes({600, 400});
+  setCentralWidget(splitter);
+
+  auto* left = new QDockWidget(tr("Study and fragments"), this);
+  left->setObjectName("studyDock");
+  auto* leftContent = new QWidget(left);
+  auto* leftLayout = new QVBoxLayout(leftContent);
+  studyInfo_ =
+      new QLabel(tr("No study open. File ▸ Open, or Help ▸ Examples ▸ Patella."), leftContent);
+  studyInfo_->setWordWrap(true);
+  studyInfo_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  fragments_ = new FragmentTable(document_, leftContent);
+  leftLayout->addWidget(studyInfo_);
+  leftLayout->addWidget(fragments_, 1);
+  left->setWidget(leftContent);
+  addDockWidget(Qt::LeftDockWidgetArea, left);
+
+  auto* right = new QDockWidget(tr("View and tuning"), this);
+  right->setObjectName("tuningDock");
+  auto* tabs = new QTabWidget(right);
+  layerPanel_ = new LayerPanel(*meshView_, tabs);
+  tabs->addTab(layerPanel_, tr("View"));
+  tabs->addTab(new TuningPanel(*controller_, tabs), tr("Tuning"));
+  right->setWidget(tabs);
+  addDockWidget(Qt::RightDockWidgetArea, right);
+
+  status_ = new QLabel(tr("Ready"), this);
+  progress_ = new QProgressBar(this);
+  progress_->setMaximumWidth(220);
+  progress_->hide();
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->hide();
+  statusBar()->addWidget(status_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+  connect(cancel_, &QPushButton::clicked, controller_, &Controller::cancel);
+
+  connect(&document_, &Document::busyChanged, this, [this](bool busy) {
+    progress_->setVisible(busy);
+    cancel_->setVisible(busy);
+    if (busy) {
+      progress_->setRange(0, 0);
+      status_->setText(tr("Working on %1…").arg(document_.input()));
+    } else {
+      status_->setText(document_.hasResults() ? tr("Ready: %1").arg(document_.input())
+                                              : tr("Ready"));
+    }
+  });
+  connect(&document_, &Document::progress, this, [this](const QString& stage, int done, int total) {
+    if (!document_.busy()) return;
+    status_->setText(tr("%1: %2…").arg(document_.input(), stage));
+    if (total > 0) {
+      progress_->setRange(0, total);
+      progress_->setValue(done);
+    } else {
+      progress_->setRange(0, 0);
+    }
+  });
+  connect(&document_, &Document::failed, this, &MainWindow::showError);
+  connect(&document_, &Document::resultsChanged, this, &MainWindow::updateStudyInfo);
+  buildMenus();
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() = default;
+
+QWidget* MainWindow::buildSlicePane() {
+  auto* pane = new QWidget;
+  auto* layout = new QVBoxLayout(pane);
+  layout->setContentsMargins(0, 0, 0, 0);
+  auto* controls = new QHBoxLayout;
+  auto* axis = new QComboBox(pane);
+  axis->addItems({tr("Axial"), tr("Coronal"), tr("Sagittal")});
+  auto* preset = new QComboBox(pane);
+  preset->addItems({tr("Bone"), tr("Soft tissue")});
+  auto* inner = new QCheckBox(tr("Removed inner contours"), pane);
+  controls->addWidget(axis);
+  controls->addWidget(preset);
+  controls->addWidget(inner);
+  auto* slider = new QSlider(Qt::Horizontal, pane);
+  layout->addLayout(controls);
+  layout->addWidget(sliceView_, 1);
+  layout->addWidget(slider);
+  connect(axis, &QComboBox::currentIndexChanged, this,
+          [this](int i) { sliceView_->setAxis(SliceAxis(i)); });
+  connect(preset, &QComboBox::currentIndexChanged, this, [this](int i) {
+    sliceView_->setWindowLevel(i == 0 ? bonePreset() : softTissuePreset());
+  });
+  connect(inner, &QCheckBox::toggled, sliceView_, &SliceView::setShowInner);
+  connect(slider, &QSlider::valueChanged, sliceView_, &SliceView::setSlice);
+  connect(sliceView_, &SliceView::sliceCountChanged, slider,
+          [slider](int n) { slider->setRange(0, std::max(0, n - 1)); });
+  connect(sliceView_, &SliceView::sliceChanged, slider, &QSlider::setValue);
+  return pane;
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("Open DICOM &folder…"), QKeySequence::Open, this,
+                  &MainWindow::openDicomFolder);
+  file->addAction(tr("Open &volume file…"), this, &MainWindow::openVolumeFile);
+  file->addAction(tr("Open &label map…"), this, &MainWindow::openLabelMap);
+  file->addSeparator();
+  file->addAction(tr("&Export meshes…"), this, &MainWindow::exportMeshes);
+  file->addAction(tr("Save &screenshot…"), this, &MainWindow::saveScreenshot);
+  file->addSeparator();
+  file->addAction(tr("Open &workspace…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open workspace"), {},
+                                                      tr("FragMesh workspace (*.json)"));
+    if (!path.isEmpty()) loadWorkspaceFrom(path.toStdString());
+  });
+  file->addAction(tr("Save w&orkspace…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save workspace"), "workspace.json",
+                                                      tr("FragMesh workspace (*.json)"));
+    if (!path.isEmpty()) saveWorkspaceTo(path.toStdString());
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("&Reset camera"), this, [this] { meshView_->resetCamera(); });
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QMenu* examples = help->addMenu(tr("&Examples"));
+  for (const char* kind : {"patella", "longbone", "touching", "condyle", "mixed"}) {
+    QString name = QString::fromUtf8(kind);
+    name[0] = name[0].toUpper();
+    examples->addAction(tr("%1 phantom").arg(name), this,
+                        [this, kind] { controller_->open(QString("phantom:") + kind); });
+  }
+  help->addAction(tr("&About FragMesh"), this, [this] {
+    QMessageBox::about(this, tr("About FragMesh"),
+                       tr("FragMesh turns CT scans of fractured bones into one compact closed "
+                          "triangle mesh per fragment (contours → tetra-tree → patches → "
+                          "hierarchical sewing). Its vertices are exactly the CT contour points."));
+  });
+}
+
+void MainWindow::openDicomFolder() {
+  const QString folder = QFileDialog::getExistingDirectory(this, tr("Open DICOM folder"));
+  if (folder.isEmpty()) return;
+  controller_->open(folder);
+}
+
+void MainWindow::openVolumeFile() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open CT volume"), {}, tr("CT volumes (*.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd)"));
+  if (!path.isEmpty()) controller_->open(path);
+}
+
+void MainWindow::openLabelMap() {
+  if (document_.input().isEmpty()) {
+    showError(tr("No study open"),
+              tr("Open the CT study first; the label map must lie on its grid."));
+    return;
+  }
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open label map"), {}, tr("Label maps (*.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd)"));
+  if (!path.isEmpty()) controller_->open(document_.input(), path);
+}
+
+void MainWindow::exportMeshes() {
+  if (document_.busy() || !document_.hasResults()) {
+    showError(tr("Nothing to export"),
+              tr("Wait for the pipeline to finish (or open a study first)."));
+    return;
+  }
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Export meshes"));
+  auto* form = new QFormLayout(&dialog);
+  auto* format = new QComboBox(&dialog);
+  format->addItems({"STL", "PLY", "OBJ", "VTP"});
+  auto* frame = new QComboBox(&dialog);
+  frame->addItems({tr("LPS (DICOM, ITK)"), tr("RAS (3D Slicer)")});
+  auto* selected = new QRadioButton(tr("Selected fragment"), &dialog);
+  auto* all = new QRadioButton(tr("All fragments"), &dialog);
+  all->setChecked(true);
+  form->addRow(tr("Format"), format);
+  form->addRow(tr("Frame"), frame);
+  form->addRow(selected);
+  form->addRow(all);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  form->addRow(buttons);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const QString folder = QFileDialog::getExistingDirectory(this, tr("Export into folder"));
+  if (folder.isEmpty()) return;
+  std::vector<std::size_t> which;
+  if (selected->isChecked() && document_.currentPiece() >= 0) {
+    which.push_back(std::size_t(document_.currentPiece()));
+  } else {
+    for (std::size_t i = 0; i < document_.pipeline().pieces().size(); ++i) which.push_back(i);
+  }
+  try {
+    const auto files = exportPieces(document_.pipeline(), which, folder.toStdString(),
+                                    MeshFormat(format->currentIndex()),
+                                    frame->currentIndex() == 0 ? Frame::Lps : Frame::Ras);
+    status_->setText(tr("Exported %1 meshes into %2").arg(files.size()).arg(folder));
+  } catch (const std::exception& e) {
+    showError(tr("Export failed"), QString::fromUtf8(e.what()) + tr("\n\nChoose another folder."));
+  }
+}
+
+void MainWindow::saveScreenshot() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "fragmesh.png",
+                                                    tr("PNG images (*.png)"));
+  if (path.isEmpty()) return;
+  if (!meshView_->vtkWidget()->grabFramebuffer().save(path))
+    showError(tr("Cannot save the screenshot"),
+              tr("%1 could not be written: choose another folder.").arg(path));
+}
+
+void MainWindow::updateStudyInfo() {
+  const Pipeline& p = document_.pipeline();
+  if (!p.study().ct) return;
+  const HuImage& ct = *p.study().ct;
+  const auto size = ct.GetLargestPossibleRegion().GetSize();
+  const auto spacing = ct.GetSpacing();
+  const auto [lo, hi] = valueRange(ct);
+  QString text = tr("<b>%1</b><br>grid %2 × %3 × %4<br>spacing %5 × %6 × %7 mm<br>HU %8 … %9")
+                     .arg(document_.input().toHtmlEscaped())
+                     .arg(size[0])
+                     .arg(size[1])
+                     .arg(size[2])
+                     .arg(spacing[0], 0, 'f', 3)
+                     .arg(spacing[1], 0, 'f', 3)
+                     .arg(spacing[2], 0, 'f', 3)
+                     .arg(double(lo), 0, 'f', 0)
+                     .arg(double(hi), 0, 'f', 0);
+  if (!p.study().note.empty())
+    text += "<br><i>" + QString::fromStdString(p.study().note).toHtmlEscaped() + "</i>";
+  text += tr("<br>%1 pieces meshed").arg(p.pieces().size());
+  for (const PieceProblem& problem : p.problems())
+    text += tr("<br>label %1 piece %2 skipped: %3")
+                .arg(problem.label)
+                .arg(problem.piece)
+                .arg(QString::fromStdString(problem.message).toHtmlEscaped());
+  studyInfo_->setText(text);
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+  status_->setText(title);
+  // Tests and scripted runs have no one to click OK.
+  if (qEnvironmentVariableIsSet("FRAGMESH_NO_DIALOGS")) return;
+  QMessageBox::warning(this, title, message);
+}
+
+void MainWindow::saveWorkspaceTo(const std::filesystem::path& path) {
+  Workspace w;
+  w.input = document_.input().toStdString();
+  w.labels = document_.labelsPath().toStdString();
+  w.options = controller_->options();
+  vtkCamera* camera = meshView_->vtkWidget()->renderer()->GetActiveCamera();
+  CameraState c;
+  camera->GetPosition(c.position.data());
+  camera->GetFocalPoint(c.focalPoint.data());
+  camera->GetViewUp(c.viewUp.data());
+  c.viewAngle = camera->GetViewAngle();
+  w.camera = c;
+  for (std::size_t i = 0; i < kLayerCount; ++i)
+    w.layers[toString(Layer(i))] = meshView_->layerVisible(Layer(i));
+  w.coneLevel = meshView_->coneLevel();
+  try {
+    saveWorkspace(w, path);
+  } catch (const std::exception& e) {
+    showError(tr("Cannot save the workspace"), QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::loadWorkspaceFrom(const std::filesystem::path& path) {
+  Workspace w;
+  try {
+    w = loadWorkspace(path);
+  } catch (const std::exception& e) {
+    showError(tr("Cannot open the workspace"), QString::fromUtf8(e.what()));
+    return;
+  }
+  for (std::size_t i = 0; i < kLayerCount; ++i) {
+    const auto it = w.layers.find(toString(Layer(i)));
+    if (it != w.layers.end()) meshView_->setLayerVisible(Layer(i), it->second);
+  }
+  controller_->setOptions(w.options);
+  controller_->open(QString::fromStdString(w.input), QString::fromStdString(w.labels));
+  // The camera and cone level apply once the results are drawn.
+  auto connection = std::make_shared<QMetaObject::Connection>();
+  *connection = connect(&document_, &Document::resultsChanged, this, [this, w, connection] {
+    disconnect(*connection);
+    meshView_->setConeLevel(w.coneLevel);
+    if (w.camera) {
+      vtkCamera* camera = meshView_->vtkWidget()->renderer()->GetActiveCamera();
+      camera->SetPosition(w.camera->position.data());
+      camera->SetFocalPoint(w.camera->focalPoint.data());
+      camera->SetViewUp(w.camera->viewUp.data());
+      camera->SetViewAngle(w.camera->viewAngle);
+    }
+    layerPanel_->refresh();
+    meshView_->render();
+  });
+}
+
+void MainWindow::saveModeScreenshots(const std::filesystem::path& folder) {
+  std::filesystem::create_directories(folder);
+  auto only = [this](std::initializer_list<Layer> layers) {
+    for (std::size_t i = 0; i < kLayerCount; ++i) meshView_->setLayerVisible(Layer(i), false);
+    for (Layer l : layers) meshView_->setLayerVisible(l, true);
+    layerPanel_->refresh();
+  };
+  auto shoot = [&](const char* name) {
+    QApplication::processEvents();
+    grab().save(QString::fromStdString((folder / name).string()));
+  };
+  meshView_->resetCamera();
+  only({Layer::Mesh});
+  shoot("mesh.png");
+  only({Layer::Points});
+  shoot("points.png");
+  only({Layer::Cones, Layer::Points});
+  meshView_->setConeLevel(1);
+  shoot("cones-level1.png");
+  meshView_->setConeLevel(2);
+  shoot("cones-level2.png");
+  only({Layer::Patches});
+  shoot("patches.png");
+  only({Layer::Sewing});
+  meshView_->setSewingStep(meshView_->sewingStepCount() / 2);
+  layerPanel_->refresh();
+  shoot("sewing-replay.png");
+  only({Layer::Mesh, Layer::MarchingCubes});
+  meshView_->resetCamera();
+  layerPanel_->refresh();
+  shoot("marching-cubes.png");
+  only({Layer::Mesh});
+  meshView_->resetCamera();
+  const auto& pieces = document_.pipeline().pieces();
+  if (!pieces.empty()) {
+    const TetraTree& tree = pieces[0]->tree();
+    // The leaf facing the camera (anterior, -y): what a click in the middle of the view picks.
+    meshView_->selectCone(0, tree.leafForDirection(Vec3(0, -1, 0)));
+    meshView_->setIsolate(true);
+    layerPanel_->refresh();
+    shoot("isolate.png");
+    meshView_->setIsolate(false);
+  }
+  sliceView_->setShowInner(true);
+  shoot("slices.png");
+  sliceView_->setShowInner(false);
+}
+
+}  // namespace fm::ui

@@ -1,0 +1,66 @@
+#pragma once
+/// @file MainWindow.h
+/// The viewer's main window: menus (open, examples, export, screenshot, workspace), the 3D view
+/// and the slice view side by side, the study info and fragment list on the left, the layer
+/// controls and the tuning panel on the right, progress and cancel in the status bar.
+#include "ui/Controller.h"
+#include "ui/Document.h"
+
+#include <QMainWindow>
+
+#include <filesystem>
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace fm::ui {
+
+class FragmentTable;
+class LayerPanel;
+class MeshView;
+class SliceView;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Document& document() { return document_; }
+  Controller& controller() { return *controller_; }
+  MeshView& meshView() { return *meshView_; }
+  SliceView& sliceView() { return *sliceView_; }
+  LayerPanel& layerPanel() { return *layerPanel_; }
+  FragmentTable& fragmentTable() { return *fragments_; }
+
+  /// Saves a screenshot of the patella-style tour: one PNG per mode into @p folder.
+  void saveModeScreenshots(const std::filesystem::path& folder);
+  void saveWorkspaceTo(const std::filesystem::path& path);
+  void loadWorkspaceFrom(const std::filesystem::path& path);
+
+ private:
+  void buildMenus();
+  QWidget* buildSlicePane();
+  void openDicomFolder();
+  void openVolumeFile();
+  void openLabelMap();
+  void exportMeshes();
+  void saveScreenshot();
+  void updateStudyInfo();
+  void showError(const QString& title, const QString& message);
+
+  Document document_;
+  Controller* controller_;
+  MeshView* meshView_;
+  SliceView* sliceView_;
+  LayerPanel* layerPanel_;
+  FragmentTable* fragments_;
+  QLabel* studyInfo_;
+  QLabel* status_;
+  QProgressBar* progress_;
+  QPushButton* cancel_;
+};
+
+}  // namespace fm::ui

@@ -1,0 +1,73 @@
+#include "ui/Workspace.h"
+
+#include "core/geometry/AtomicFile.h"
+#include "core/geometry/Error.h"
+#include "core/pipeline/Parameters.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace fm::ui {
+
+using nlohmann::json;
+
+void saveWorkspace(const Workspace& w, const std::filesystem::path& path) {
+  json options = json::object();
+  for (const Parameter& p : parameters()) options[std::string(p.key)] = p.get(w.options);
+  json j = {{"format", "fragmesh-workspace"},
+            {"version", 1},
+            {"input", w.input},
+            {"labels", w.labels},
+            {"options", options},
+            {"layers", w.layers},
+            {"cone_level", w.coneLevel}};
+  if (w.camera)
+    j["camera"] = {{"position", w.camera->position},
+                   {"focal_point", w.camera->focalPoint},
+                   {"view_up", w.camera->viewUp},
+                   {"view_angle", w.camera->viewAngle}};
+  const std::string text = j.dump(2) + "\n";
+  writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+Workspace loadWorkspace(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError("cannot read the workspace " + path.string());
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    throw InputError(path.string() + " is not a FragMesh workspace (JSON error: " + e.what() + ")");
+  }
+  if (j.value("format", "") != "fragmesh-workspace")
+    throw InputError(path.string() +
+                     " is not a FragMesh workspace (no \"format\": \"fragmesh-workspace\")");
+  Workspace w;
+  try {
+    w.input = j.value("input", "");
+    w.labels = j.value("labels", "");
+    for (const auto& [key, value] : j.value("options", json::object()).items()) {
+      const Parameter* p = findParameter(key);
+      if (!p) throw InputError("the workspace names an unknown option '" + key + "'");
+      setParameter(w.options, *p, value.get<double>());
+    }
+    w.layers = j.value("layers", std::map<std::string, bool>{});
+    w.coneLevel = j.value("cone_level", 1);
+    if (j.contains("camera")) {
+      const json& c = j["camera"];
+      CameraState cam;
+      cam.position = c.at("position").get<std::array<double, 3>>();
+      cam.focalPoint = c.at("focal_point").get<std::array<double, 3>>();
+      cam.viewUp = c.at("view_up").get<std::array<double, 3>>();
+      cam.viewAngle = c.value("view_angle", 30.0);
+      w.camera = cam;
+    }
+  } catch (const json::exception& e) {
+    throw InputError(path.string() + ": " + e.what());
+  }
+  return w;
+}
+
+}  // namespace fm::ui

@@ -1,0 +1,34 @@
+#pragma once
+/// @file Workspace.h
+/// A saved viewer session as JSON: the input, every option by its Parameters key (so the file
+/// survives options being added or reordered), the camera and the view's layers.
+#include "core/pipeline/PipelineOptions.h"
+
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace fm::ui {
+
+struct CameraState {
+  std::array<double, 3> position{0, -1, 0}, focalPoint{0, 0, 0}, viewUp{0, 0, 1};
+  double viewAngle = 30;
+};
+
+struct Workspace {
+  std::string input;   ///< path or "phantom:KIND"
+  std::string labels;  ///< label map path, may be empty
+  PipelineOptions options;
+  std::optional<CameraState> camera;
+  std::map<std::string, bool> layers;  ///< layer name → shown
+  int coneLevel = 1;
+};
+
+/// Writes @p workspace atomically. @throws IoError
+void saveWorkspace(const Workspace& workspace, const std::filesystem::path& path);
+/// Reads a workspace; unknown option keys are reported, not ignored. @throws InputError, IoError
+Workspace loadWorkspace(const std::filesystem::path& path);
+
+}  // namespace fm::ui
