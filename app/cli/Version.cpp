@@ -24,10 +24,11 @@ std::string_view gitCommit() { return FRAGMESH_GIT_COMMIT; }
 std::string versionText(std::string_view program) {
   std::ostringstream out;
   out << program << ' ' << FRAGMESH_VERSION << " (git " << gitCommit() << ")\n";
-  // Runtime versions where the library reports one (what is actually loaded), header versions
-  // otherwise (OpenMesh and GDCM only expose macros without an extra link dependency).
+  // ITK reports the version of the library actually loaded; the others are the versions of the
+  // headers compiled against (VTK's runtime "full" version is empty in Debian's build, OpenMesh
+  // and GDCM expose only macros without an extra link dependency).
   out << "  ITK " << itk::Version::GetITKVersion() << '\n';
-  out << "  VTK " << vtkVersion::GetVTKVersionFull() << '\n';
+  out << "  VTK " << vtkVersion::GetVTKVersion() << '\n';
   out << "  OpenMesh " << OM_GET_VER << '.' << OM_GET_MAJ << '.' << OM_GET_MIN << '\n';
   out << "  GDCM " << GDCM_VERSION << '\n';
 #ifdef QT_VERSION_STR
