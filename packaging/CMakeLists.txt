@@ -28,8 +28,10 @@ add_custom_command(OUTPUT ${man_gz}
 add_custom_target(fragmesh-man ALL DEPENDS ${man_gz})
 install(FILES ${man_gz} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
-install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING
+# Debian keeps a package's documents under its package name (GNUInstallDirs would use FragMesh).
+set(docdir ${CMAKE_INSTALL_DATADIR}/doc/fragmesh)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${docdir})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${docdir} FILES_MATCHING
   PATTERN "*.md" PATTERN "*.png")
 
 set(CPACK_GENERATOR DEB)
