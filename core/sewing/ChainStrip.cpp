@@ -42,7 +42,8 @@ std::vector<Triangle> greedy(const PointCloud& cloud, std::span<const PointId> l
 
 std::optional<std::vector<Triangle>> tileChains(
     const PointCloud& cloud, std::span<const PointId> lower, std::span<const PointId> upper,
-    const std::function<bool(PointId, PointId)>& edgeExists, std::size_t maxOptimalCells) {
+    const std::function<bool(PointId, PointId)>& edgeExists, std::size_t maxOptimalCells,
+    const std::function<double(const Triangle&)>& extraCost) {
   const std::size_t n = lower.size() - 1, m = upper.size() - 1;
   if (lower.empty() || upper.empty() || n + m == 0) return std::nullopt;
   if ((n + 1) * (m + 1) > maxOptimalCells) return greedy(cloud, lower, upper);
@@ -63,14 +64,16 @@ std::optional<std::vector<Triangle>> tileChains(
       const double here = cost[i * w + j];
       if (here == kInf) continue;
       if (i < n && !blocked(i + 1, j)) {
-        const double c = here + area(cloud, lower[i], lower[i + 1], upper[j]);
+        const Triangle t{lower[i], lower[i + 1], upper[j]};
+        const double c = here + area(cloud, t[0], t[1], t[2]) + (extraCost ? extraCost(t) : 0.0);
         if (c < cost[(i + 1) * w + j]) {
           cost[(i + 1) * w + j] = c;
           from[(i + 1) * w + j] = 1;
         }
       }
       if (j < m && !blocked(i, j + 1)) {
-        const double c = here + area(cloud, upper[j + 1], upper[j], lower[i]);
+        const Triangle t{upper[j + 1], upper[j], lower[i]};
+        const double c = here + area(cloud, t[0], t[1], t[2]) + (extraCost ? extraCost(t) : 0.0);
         if (c < cost[i * w + j + 1]) {
           cost[i * w + j + 1] = c;
           from[i * w + j + 1] = 2;

@@ -24,9 +24,16 @@ namespace fm {
 /// @param[in] edgeExists   an interior rung (L_i, U_j) that this returns true for is avoided (it
 ///                         would give an existing edge a third use); null: nothing is avoided
 /// @param[in] maxOptimalCells  above lower.size() * upper.size() cells the greedy rule is used
-/// @return the triangles, or nullopt when every tiling needs an avoided rung
+/// @param[in] extraCost    added to a triangle's area in the optimal tiling; +infinity: the
+///                         triangle is never used. The slab's crossing test goes here, so that
+///                         a fill goes round its neighbours instead of through them (or, where
+///                         it cannot, crosses as few as it can). Null: area only. Ignored by the
+///                         greedy rule.
+/// @return the triangles, or nullopt when every tiling needs an avoided rung or a triangle of
+///         infinite cost
 std::optional<std::vector<Triangle>> tileChains(
     const PointCloud& cloud, std::span<const PointId> lower, std::span<const PointId> upper,
-    const std::function<bool(PointId, PointId)>& edgeExists, std::size_t maxOptimalCells);
+    const std::function<bool(PointId, PointId)>& edgeExists, std::size_t maxOptimalCells,
+    const std::function<double(const Triangle&)>& extraCost = nullptr);
 
 }  // namespace fm

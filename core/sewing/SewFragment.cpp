@@ -11,10 +11,12 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <tuple>
 #include <unordered_map>
@@ -114,6 +116,13 @@ class Sewer {
 
  private:
   void collectPatches(const std::vector<LeafPatches>& patchesPerLeaf);
+  void prunePatches();
+  /// The slab's crossing cost for one fill's candidate triangles (tileChains extraCost): per
+  /// triangle already in slice pair (k, k + 1) that it crosses, +infinity when @p forbid (only
+  /// crossing-free tilings), else kCrossingCost (the fewest crossings, then the least area).
+  std::function<double(const Triangle&)> slabCost(int k, std::span<const PointId> lower,
+                                                  std::span<const PointId> upper,
+                                                  bool forbid) const;
   void planSlab(int k, const std::vector<std::uint32_t>& lower,
                 const std::vector<std::uint32_t>& upper);
   void runJob(const Job& job);
@@ -183,7 +192,6 @@ void Sewer::collectPatches(const std::vector<LeafPatches>& patchesPerLeaf) {
     if (lp.leaf >= tree_.nodes().size() || !tree_.node(lp.leaf).isLeaf())
       throw InputError("sewing: node " + std::to_string(lp.leaf) + " is not a tetra-tree leaf");
     for (const Patch& patch : lp.patches) {
-      const int index = static_cast<int>(patchTriangles_.size());
       result_.patchLeaf.push_back(lp.leaf);
       std::vector<Triangle>& tris = patchTriangles_.emplace_back();
       for (const Triangle& t : patch.triangles) {
@@ -192,14 +200,140 @@ void Sewer::collectPatches(const std::vector<LeafPatches>& patchesPerLeaf) {
             throw InputError("sewing: a patch names point " + std::to_string(v) +
                              ", but the fragment has " + std::to_string(cloud_.size()));
         tris.push_back(mirrored ? flipped(t) : t);
-        const int lo = std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
-        const int hi = std::max({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
-        if (hi != lo + 1) continue;  // not a slice-pair triangle: left out of hole finding
-        slabTriangles_[lo].push_back(tris.back());
-        slabOwners_[lo].push_back(index);
       }
     }
   }
+  prunePatches();
+  for (std::size_t p = 0; p < patchTriangles_.size(); ++p)
+    for (const Triangle& t : patchTriangles_[p]) {
+      const int lo = std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
+      const int hi = std::max({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
+      if (hi != lo + 1) continue;  // not a slice-pair triangle: left out of hole finding
+      slabTriangles_[lo].push_back(t);
+      slabOwners_[lo].push_back(static_cast<int>(p));
+    }
+}
+
+void Sewer::prunePatches() {
+  // Slice pairs are the unit of correctness: the patch stage's greedy strips may cross each
+  // other (oblique walls, fragment ends) or reuse a half-edge (two fans over one rung). Such a
+  // triangle cannot be repaired in place, and keeping it makes every later fill around it fail
+  // or cross. Set it aside with its strip neighbours, so that the hole it leaves is wide enough
+  // for the seam sewing's crossing-aware optimal tiling to re-tile.
+  struct Ref {
+    std::size_t patch, index;
+  };
+  std::vector<Ref> refs;
+  for (std::size_t p = 0; p < patchTriangles_.size(); ++p)
+    for (std::size_t i = 0; i < patchTriangles_[p].size(); ++i) refs.push_back({p, i});
+  auto tri = [&](std::size_t r) -> const Triangle& {
+    return patchTriangles_[refs[r].patch][refs[r].index];
+  };
+  std::vector<char> bad(refs.size(), 0);
+
+  auto key = [](PointId a, PointId b) {
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> byHalfEdge, byEdge;
+  std::map<Triangle, std::vector<std::size_t>> byVertices;
+  for (std::size_t r = 0; r < refs.size(); ++r) {
+    const Triangle& t = tri(r);
+    for (int e = 0; e < 3; ++e) {
+      const PointId a = t[e], b = t[(e + 1) % 3];
+      byHalfEdge[key(a, b)].push_back(r);
+      byEdge[key(std::min(a, b), std::max(a, b))].push_back(r);
+    }
+    Triangle s = t;
+    std::sort(s.begin(), s.end());
+    byVertices[s].push_back(r);
+  }
+  for (const auto& [k, users] : byHalfEdge)
+    if (users.size() > 1)
+      for (std::size_t r : users) bad[r] = 1;
+  for (const auto& [k, users] : byVertices)
+    if (users.size() > 1)
+      for (std::size_t r : users) bad[r] = 1;
+
+  // Crossing pairs per slice pair: a sweep over the triangles' boxes along x.
+  std::map<int, std::vector<std::size_t>> perSlab;
+  for (std::size_t r = 0; r < refs.size(); ++r) {
+    const Triangle& t = tri(r);
+    perSlab[std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice})].push_back(r);
+  }
+  std::vector<Eigen::AlignedBox3d> boxes(refs.size());
+  for (std::size_t r = 0; r < refs.size(); ++r)
+    for (PointId v : tri(r)) boxes[r].extend(positions_[v]);
+  for (auto& [k, members] : perSlab) {
+    std::sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
+      return boxes[a].min().x() < boxes[b].min().x();
+    });
+    for (std::size_t a = 0; a < members.size(); ++a)
+      for (std::size_t b = a + 1; b < members.size(); ++b) {
+        const std::size_t ra = members[a], rb = members[b];
+        if (boxes[rb].min().x() > boxes[ra].max().x()) break;
+        if (!boxes[ra].intersects(boxes[rb])) continue;
+        if (trianglesIntersect(positions_, tri(ra), tri(rb))) bad[ra] = bad[rb] = 1;
+      }
+  }
+
+  // Widen each set-aside region by its edge neighbours (same patch), so the re-tiling has
+  // room to go round the strip it crossed.
+  constexpr int kRings = 2;
+  for (int ring = 0; ring < kRings; ++ring) {
+    std::vector<char> grown = bad;
+    for (std::size_t r = 0; r < refs.size(); ++r) {
+      if (!bad[r]) continue;
+      const Triangle& t = tri(r);
+      for (int e = 0; e < 3; ++e) {
+        const PointId a = t[e], b = t[(e + 1) % 3];
+        for (std::size_t u : byEdge[key(std::min(a, b), std::max(a, b))])
+          if (refs[u].patch == refs[r].patch) grown[u] = 1;
+      }
+    }
+    bad = std::move(grown);
+  }
+
+  std::vector<std::vector<Triangle>> kept(patchTriangles_.size());
+  for (std::size_t r = 0; r < refs.size(); ++r) {
+    if (bad[r])
+      ++result_.counts.prunedPatchTriangles;
+    else
+      kept[refs[r].patch].push_back(tri(r));
+  }
+  patchTriangles_ = std::move(kept);
+}
+
+std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const PointId> lower,
+                                                       std::span<const PointId> upper,
+                                                       bool forbid) const {
+  Eigen::AlignedBox3d reach;
+  for (PointId v : lower) reach.extend(positions_[v]);
+  for (PointId v : upper) reach.extend(positions_[v]);
+  auto box = [&](const Triangle& t) {
+    Eigen::AlignedBox3d b;
+    for (PointId v : t) b.extend(positions_[v]);
+    return b;
+  };
+  // Every candidate lies in the chains' box: only the slab's triangles meeting it can matter.
+  std::vector<std::pair<Eigen::AlignedBox3d, Triangle>> near;
+  if (auto it = slabIndex_.find(k); it != slabIndex_.end())
+    for (std::size_t u : it->second) {
+      const Triangle& tu = result_.soup.triangles[u];
+      if (const Eigen::AlignedBox3d b = box(tu); b.intersects(reach)) near.emplace_back(b, tu);
+    }
+  // Far above any strip's area (mm^2): one crossing fewer always wins.
+  constexpr double kCrossingCost = 1e9;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  return [this, near = std::move(near), box, forbid](const Triangle& t) {
+    const Eigen::AlignedBox3d bt = box(t);
+    double cost = 0.0;
+    for (const auto& [b, u] : near)
+      if (bt.intersects(b) && trianglesIntersect(positions_, t, u)) {
+        if (forbid) return kInf;
+        cost += kCrossingCost;
+      }
+    return cost;
+  };
 }
 
 void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
@@ -284,7 +418,11 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     const bool firstLower = cloud_[runs[0][0]].slice == k;
     const std::vector<PointId>& lower = runs[firstLower ? 0 : 1];
     std::vector<PointId> upper(runs[firstLower ? 1 : 0].rbegin(), runs[firstLower ? 1 : 0].rend());
-    auto tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells);
+    // The least-area tiling among those crossing nothing in the slab; on the second attempt
+    // the one crossing the fewest.
+    auto tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells,
+                            slabCost(k, lower, upper, strict_));
+    if (!tiles) tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells);
     if (tiles && crossesSlab(*tiles, k)) {
       // The least-area tiling folds through a neighbour: try the paper's greedy rule.
       auto greedy = tileChains(cloud_, lower, upper, existsFn, 1);
@@ -378,9 +516,10 @@ void Sewer::runJob(const Job& job) {
     std::vector<PointId> lower = job.loop, upper = job.upper;
     lower.push_back(lower.front());
     upper.push_back(upper.front());
-    auto tiles = tileChains(
-        cloud_, lower, upper, [this](PointId a, PointId b) { return exists(a, b); },
-        options_.maxOptimalStripCells);
+    auto existsFn = [this](PointId a, PointId b) { return exists(a, b); };
+    auto tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells,
+                            slabCost(job.slice, lower, upper, false));
+    if (!tiles) tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells);
     if (!tiles || !guard_.tryAdd(*tiles)) {
       ++result_.counts.rejectedFills;
       return;

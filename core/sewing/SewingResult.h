@@ -57,6 +57,10 @@ struct SewingCounts {
   std::size_t rejectedPatchTriangles = 0;  ///< patch triangles reusing a half-edge of an earlier
                                            ///< one (a patch-stage defect; their hole is left to
                                            ///< the fallback)
+  std::size_t prunedPatchTriangles = 0;    ///< patch triangles set aside before sewing because
+                                           ///< they cross another patch triangle of their slice
+                                           ///< pair or share a half-edge with one (with their
+                                           ///< strip neighbours); the seams re-tile their holes
   std::size_t flatContours = 0;            ///< contours with no partner on either side (left out: a
                                            ///< single-slice sliver bounds no volume)
 

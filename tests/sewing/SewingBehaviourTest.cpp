@@ -1,6 +1,7 @@
 // What each sewing rule contributes, on stacks where the expected counts are known exactly.
 #include "core/geometry/Error.h"
 #include "core/mesh/Validate.h"
+#include "core/sewing/ChainStrip.h"
 #include "core/sewing/MeshFragment.h"
 #include "core/sewing/SewFragment.h"
 #include "tests/sewing/ContourStacks.h"
@@ -8,9 +9,70 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace fm {
 namespace {
+
+/// Two octagons of radius 10 mm, slices 0 and 1 (ids 0..7 and 8..15).
+PointCloud octagonPair() {
+  std::vector<Vec2> lower, upper;
+  for (int i = 0; i < 8; ++i) {
+    lower.emplace_back(10 * std::cos(i * 0.785398), 10 * std::sin(i * 0.785398));
+    upper.push_back(lower.back());
+  }
+  return test::makeStackCloud({{0, lower}, {1, upper}}, {1, 1, 1});
+}
+
+TEST(Sewing, PatchStripsCrossingInTheirSlicePairAreRetiledWithoutCrossing) {
+  // Two patches of one slice pair whose strips cross: the first sews lower 0..4 to upper
+  // 8..12, the second fans lower 4, 5 to upper 11, over the first strip's last triangles (what a
+  // greedy fan does at an oblique wall). The sewing must not keep both.
+  const PointCloud cloud = octagonPair();
+  const std::vector<PointId> lowA{0, 1, 2, 3, 4}, upA{8, 9, 10, 11, 12};
+  const std::vector<PointId> lowB{4, 5}, upB{11};
+  const auto a = tileChains(cloud, lowA, upA, nullptr, 1000);
+  const auto b = tileChains(cloud, lowB, upB, nullptr, 1000);
+  ASSERT_TRUE(a && b);
+  const std::vector<Vec3> positions = positionsOf(cloud);
+  std::vector<Triangle> all = *a;
+  all.insert(all.end(), b->begin(), b->end());
+  ASSERT_GT(countSelfIntersections(positions, all), 0u) << "the case must really cross";
+
+  const TetraTree tree = TetraTree::build(cloud);
+  LeafPatches leaf;
+  leaf.leaf = tree.leaves().front();
+  leaf.patches.resize(2);
+  leaf.patches[0].triangles = *a;
+  leaf.patches[1].triangles = *b;
+  const SewingResult result = sewFragment(cloud, tree, {leaf});
+  EXPECT_GT(result.counts.prunedPatchTriangles, 0u);
+  const MeshReport r = validate(cloud, result.soup);
+  EXPECT_TRUE(r.closed) << r.boundaryEdges << " boundary edges";
+  EXPECT_TRUE(r.manifold);
+  EXPECT_EQ(0u, r.selfIntersections);
+  EXPECT_EQ(0u, result.counts.crossingFills);
+}
+
+TEST(Sewing, PatchTrianglesReusingAHalfEdgeAreSetAsideNotRefusedOneByOne) {
+  // A patch whose strip covers the lower 0..3 / upper 8..11 band twice (as a fan reusing a rung
+  // would): every triangle using a half-edge twice is set aside before sewing, so the guard
+  // refuses none and the band is sewn once.
+  const PointCloud cloud = octagonPair();
+  const std::vector<PointId> low{0, 1, 2, 3}, up{8, 9, 10, 11};
+  const auto strip = tileChains(cloud, low, up, nullptr, 1000);
+  ASSERT_TRUE(strip);
+  const TetraTree tree = TetraTree::build(cloud);
+  LeafPatches leaf;
+  leaf.leaf = tree.leaves().front();
+  leaf.patches.resize(1);
+  leaf.patches[0].triangles = *strip;
+  leaf.patches[0].triangles.push_back(strip->front());  // a half-edge used twice
+  const SewingResult result = sewFragment(cloud, tree, {leaf});
+  EXPECT_EQ(0u, result.counts.rejectedPatchTriangles);
+  EXPECT_GT(result.counts.prunedPatchTriangles, 0u);
+  EXPECT_TRUE(validate(cloud, result.soup).valid());
+}
 
 TEST(Sewing, CylinderCapsAreTheOnlyFallbackLoopsWhenCapsAreOff) {
   const test::Stack stack = test::cylinder();

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fm {
 namespace {
@@ -109,6 +110,27 @@ TEST(ChainStrip, UsesEveryChainEdgeOnceAndBothEndRungs) {
   EXPECT_EQ(6u, greedy->size());
   // Boundary of the strip: 4 + 2 chain edges and the 2 end rungs.
   EXPECT_EQ(8u, countBoundaryEdges(*tris));
+}
+
+TEST(ChainStrip, ExtraCostSteersTheOptimalTilingRoundAForbiddenTriangle) {
+  const PointCloud cloud = test::makeStackCloud(
+      {{0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}}, {1, {{0, 0.2}, {2, 0.2}, {4, 0.2}}}},
+      {1, 1, 1});
+  const std::vector<PointId> lower{0, 1, 2, 3, 4}, upper{5, 6, 7};
+  const auto free = tileChains(cloud, lower, upper, nullptr, 1000);
+  ASSERT_TRUE(free);
+  // Forbid the first triangle of the least-area tiling: another tiling of 6 triangles without it.
+  const Triangle banned = free->front();
+  const auto steered = tileChains(cloud, lower, upper, nullptr, 1000, [&](const Triangle& t) {
+    return t == banned ? std::numeric_limits<double>::infinity() : 0.0;
+  });
+  ASSERT_TRUE(steered);
+  EXPECT_EQ(6u, steered->size());
+  EXPECT_EQ(steered->end(), std::find(steered->begin(), steered->end(), banned));
+  EXPECT_EQ(8u, countBoundaryEdges(*steered));
+  // Forbidding every triangle leaves no tiling.
+  EXPECT_FALSE(tileChains(cloud, lower, upper, nullptr, 1000,
+                          [](const Triangle&) { return std::numeric_limits<double>::infinity(); }));
 }
 
 TEST(SlabHoles, GapBesideOnePatchIsOneLoopOfBothChainsAndItsRungs) {
