@@ -52,12 +52,13 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # CPack's DEB generator uses the summary as the Description's first line and formats the text
 # below into the extended description (leading spaces, " ." for blank lines).
 set(CPACK_PACKAGE_DESCRIPTION "FragMesh turns a CT study of a fractured bone (DICOM folder, NIfTI, NRRD or
-MetaImage) into one compact, closed triangle mesh per bone fragment, for surgical planning,
-simulation and 3D printing. It follows the tetra-tree method of Paulano-Godino and
-Jimenez-Delgado: the mesh vertices are exactly the CT contour points and there are no
-triangles inside the bone.
+MetaImage) into one compact, closed triangle mesh per bone fragment, for
+surgical planning, simulation and 3D printing. It follows the tetra-tree
+method of Paulano-Godino and Jimenez-Delgado: the mesh vertices are exactly
+the CT contour points and there are no triangles inside the bone.
 
-The package holds fragmesh-cli (headless: info, phantom, segment, contours, mesh, bench;
-STL, PLY, OBJ and VTP export in LPS or RAS) and, when it was built, the Qt 6 + VTK viewer
-fragmesh. The meshes are research output, not a certified medical device.")
+The package holds fragmesh-cli (headless: info, phantom, segment, contours,
+mesh, bench; STL, PLY, OBJ and VTP export in LPS or RAS) and, when it was
+built, the Qt 6 + VTK viewer fragmesh. The meshes are research output, not a
+certified medical device.")
 include(CPack)
