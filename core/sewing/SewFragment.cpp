@@ -136,6 +136,9 @@ class Sewer {
   /// True when a triangle of @p tris crosses a triangle already in slice pair (k, k + 1) or in
   /// the caps on its two slices (the only triangles a slice-pair fill can meet).
   bool crossesSlab(const std::vector<Triangle>& tris, int k) const;
+  /// How many pairs of a triangle of @p tris and one already in slice pair (k, k + 1), or two of
+  /// @p tris, intersect.
+  std::size_t countCrossings(const std::vector<Triangle>& tris, int k) const;
   void registerTriangle(std::size_t index);
 
   const PointCloud& cloud_;
@@ -172,6 +175,27 @@ bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
         return true;
   }
   return false;
+}
+
+std::size_t Sewer::countCrossings(const std::vector<Triangle>& tris, int k) const {
+  auto it = slabIndex_.find(k);
+  auto box = [&](const Triangle& t) {
+    Eigen::AlignedBox3d b;
+    for (PointId v : t) b.extend(positions_[v]);
+    return b;
+  };
+  std::size_t n = 0;
+  for (std::size_t a = 0; a < tris.size(); ++a) {
+    const Eigen::AlignedBox3d ba = box(tris[a]);
+    if (it != slabIndex_.end())
+      for (std::size_t u : it->second) {
+        const Triangle& tu = result_.soup.triangles[u];
+        if (ba.intersects(box(tu)) && trianglesIntersect(positions_, tris[a], tu)) ++n;
+      }
+    for (std::size_t b = a + 1; b < tris.size(); ++b)
+      if (ba.intersects(box(tris[b])) && trianglesIntersect(positions_, tris[a], tris[b])) ++n;
+  }
+  return n;
 }
 
 void Sewer::registerTriangle(std::size_t index) {
@@ -470,22 +494,50 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   std::partial_sort(bridges.begin(),
                     bridges.begin() + static_cast<long>(std::min(kBridgesTried, bridges.size())),
                     bridges.end());
-  for (std::size_t c = 0; c < bridges.size() && c < kBridgesTried; ++c) {
+  // Strict: the first bridge whose two strips cross nothing wins. Otherwise every bridge is
+  // tried and the one whose strips cross the fewest triangles of the slab (and each other) is
+  // kept: the first one that closes may fold through a whole branch.
+  auto tryBridge = [&](std::size_t c) {
     const auto [d, bi, bj] = bridges[c];
     const std::vector<PointId> first(loop.begin() + static_cast<long>(bi),
                                      loop.begin() + static_cast<long>(bj) + 1);
     std::vector<PointId> second(loop.begin() + static_cast<long>(bj), loop.end());
     second.insert(second.end(), loop.begin(), loop.begin() + static_cast<long>(bi) + 1);
-    const std::size_t before = out.size();
-    const std::size_t polyBefore = polylines.size();
-    if (fillHole(first, k, out, polylines, branched) &&
-        fillHole(second, k, out, polylines, branched))
-      return true;
+    return fillHole(first, k, out, polylines, branched) &&
+           fillHole(second, k, out, polylines, branched);
+  };
+  const std::size_t before = out.size();
+  const std::size_t polyBefore = polylines.size();
+  auto undo = [&] {
     guard_.remove(std::span<const Triangle>(out).subspan(before));
     out.resize(before);
     polylines.resize(polyBefore);
+  };
+  const std::size_t tried = std::min(kBridgesTried, bridges.size());
+  if (strict_) {
+    for (std::size_t c = 0; c < tried; ++c) {
+      if (tryBridge(c)) return true;
+      undo();
+    }
+    return false;
   }
-  return false;
+  std::optional<std::size_t> best;
+  std::size_t bestCrossings = 0;
+  const std::size_t crossingFills = result_.counts.crossingFills;
+  for (std::size_t c = 0; c < tried; ++c) {
+    if (tryBridge(c)) {
+      const std::size_t crossings = countCrossings(
+          std::vector<Triangle>(out.begin() + static_cast<long>(before), out.end()), k);
+      if (!best || crossings < bestCrossings) {
+        best = c;
+        bestCrossings = crossings;
+      }
+    }
+    undo();
+    result_.counts.crossingFills = crossingFills;  // trials are not fills
+    if (best && bestCrossings == 0) break;
+  }
+  return best && tryBridge(*best);
 }
 
 void Sewer::runJob(const Job& job) {
