@@ -54,7 +54,7 @@ LayerPanel::LayerPanel(MeshView& view, QWidget* parent) : QWidget(parent), view_
   step_ = new QSlider(Qt::Horizontal, replay);
   step_->setObjectName("sewingStep");
   stepLabel_ = new QLabel(replay);
-  stepLabel_->setWordWrap(true);
+  stepLabel_->setMinimumHeight(2 * stepLabel_->fontMetrics().height() + 4);
   auto* buttons = new QHBoxLayout;
   auto* back = new QPushButton(tr("◀"), replay);
   auto* play = new QPushButton(tr("Play"), replay);
@@ -120,7 +120,7 @@ LayerPanel::LayerPanel(MeshView& view, QWidget* parent) : QWidget(parent), view_
       {tr("Triangles"), tr("Vertices"), tr("Volume cm³"), tr("MC s")});
   mcTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   mcTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  mcTable_->setMaximumHeight(150);
+  mcTable_->setMaximumHeight(140);
   mcLayout->addWidget(beside_);
   mcLayout->addWidget(mcTable_);
   connect(&view_, &MeshView::mcChanged, this, &LayerPanel::refreshMcTable);
@@ -140,10 +140,11 @@ void LayerPanel::refresh() {
   step_->setRange(0, std::max(0, steps - 1));
   step_->setValue(std::max(0, view_.sewingStep()));
   stepLabel_->setText(steps == 0 ? tr("no sewing steps")
-                                 : tr("step %1 / %2: %3 triangles shown")
+                                 : tr("step %1 / %2: %4\n%3 triangles shown")
                                        .arg(view_.sewingStep() + 1)
                                        .arg(steps)
-                                       .arg(view_.shownCount(Layer::Sewing)));
+                                       .arg(view_.replayTriangles())
+                                       .arg(view_.replayStepKind()));
   isolate_->setChecked(view_.isolate());
   lod_->setValue(view_.lod());
   const auto& sel = view_.selection();

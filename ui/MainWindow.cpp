@@ -30,6 +30,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <vtkCamera.h>
@@ -48,7 +49,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   splitter->addWidget(buildSlicePane());
   splitter->setStretchFactor(0, 3);
   splitter->setStretchFactor(1, 2);
-  splitter->setSizes({600, 400});
+  // Sizes set before the first show are rescaled from the widgets' hints; set them once shown.
+  QTimer::singleShot(0, splitter, [splitter] { splitter->setSizes({640, 360}); });
   setCentralWidget(splitter);
 
   auto* left = new QDockWidget(tr("Study and fragments"), this);
@@ -110,6 +112,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&document_, &Document::resultsChanged, this, &MainWindow::updateStudyInfo);
   buildMenus();
   resize(1280, 800);
+  resizeDocks({left, right}, {300, 280}, Qt::Horizontal);
 }
 
 MainWindow::~MainWindow() = default;
@@ -126,9 +129,9 @@ QWidget* MainWindow::buildSlicePane() {
   auto* inner = new QCheckBox(tr("Removed inner contours"), pane);
   controls->addWidget(axis);
   controls->addWidget(preset);
-  controls->addWidget(inner);
   auto* slider = new QSlider(Qt::Horizontal, pane);
   layout->addLayout(controls);
+  layout->addWidget(inner);
   layout->addWidget(sliceView_, 1);
   layout->addWidget(slider);
   connect(axis, &QComboBox::currentIndexChanged, this,
@@ -356,30 +359,37 @@ void MainWindow::saveModeScreenshots(const std::filesystem::path& folder) {
     for (Layer l : layers) meshView_->setLayerVisible(l, true);
     layerPanel_->refresh();
   };
-  auto shoot = [&](const char* name) {
+  auto save = [&](const QImage& image, const char* name) {
+    image.save(QString::fromStdString((folder / name).string()));
+  };
+  auto shoot3d = [&](const char* name) {
     QApplication::processEvents();
-    grab().save(QString::fromStdString((folder / name).string()));
+    save(meshView_->vtkWidget()->grabFramebuffer(), name);
   };
   meshView_->resetCamera();
   only({Layer::Mesh});
-  shoot("mesh.png");
+  QApplication::processEvents();
+  save(grab().toImage(), "window.png");
+  shoot3d("mesh.png");
   only({Layer::Points});
-  shoot("points.png");
+  shoot3d("points.png");
   only({Layer::Cones, Layer::Points});
   meshView_->setConeLevel(1);
-  shoot("cones-level1.png");
-  meshView_->setConeLevel(2);
-  shoot("cones-level2.png");
+  shoot3d("cones-level1.png");
+  if (meshView_->maxConeLevel() >= 2) {
+    meshView_->setConeLevel(2);
+    shoot3d("cones-level2.png");
+  }
   only({Layer::Patches});
-  shoot("patches.png");
+  shoot3d("patches.png");
   only({Layer::Sewing});
   meshView_->setSewingStep(meshView_->sewingStepCount() / 2);
   layerPanel_->refresh();
-  shoot("sewing-replay.png");
+  shoot3d("sewing-replay.png");
   only({Layer::Mesh, Layer::MarchingCubes});
   meshView_->resetCamera();
   layerPanel_->refresh();
-  shoot("marching-cubes.png");
+  shoot3d("marching-cubes.png");
   only({Layer::Mesh});
   meshView_->resetCamera();
   const auto& pieces = document_.pipeline().pieces();
@@ -389,11 +399,12 @@ void MainWindow::saveModeScreenshots(const std::filesystem::path& folder) {
     meshView_->selectCone(0, tree.leafForDirection(Vec3(0, -1, 0)));
     meshView_->setIsolate(true);
     layerPanel_->refresh();
-    shoot("isolate.png");
+    shoot3d("isolate.png");
     meshView_->setIsolate(false);
   }
   sliceView_->setShowInner(true);
-  shoot("slices.png");
+  QApplication::processEvents();
+  save(sliceView_->grab().toImage(), "slices.png");
   sliceView_->setShowInner(false);
 }
 

@@ -14,12 +14,27 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
 #include <numeric>
 
 namespace fm::ui {
+namespace {
+
+/// Smooth vertex normals: flat shading of slice-to-slice strips shows every slab as a band.
+vtkSmartPointer<vtkPolyData> smooth(vtkPolyData* surface) {
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(surface);
+  normals->SplittingOff();
+  normals->ConsistencyOff();  // the soup is oriented already; a non-manifold one must stay as is
+  normals->ComputeCellNormalsOff();
+  normals->Update();
+  return normals->GetOutput();
+}
+
+}  // namespace
 
 const char* toString(Layer layer) {
   switch (layer) {
@@ -112,7 +127,7 @@ void MeshView::rebuild() {
     a.cones->GetProperty()->EdgeVisibilityOn();
     a.cones->GetProperty()->SetEdgeColor(0.95, 0.95, 0.95);
     a.cones->PickableOff();
-    a.patches = addActor(patchTriangles(piece));
+    a.patches = addActor(smooth(patchTriangles(piece)));
     a.patches->GetProperty()->BackfaceCullingOff();
     std::vector<std::size_t> all(piece.sewing().soup.size());
     std::iota(all.begin(), all.end(), std::size_t{0});
@@ -168,6 +183,15 @@ int MeshView::sewingStepCount() const {
   return int(document_.pipeline().pieces()[std::size_t(piece)]->sewing().steps.size());
 }
 
+QString MeshView::replayStepKind() const {
+  const int piece = document_.currentPiece();
+  if (document_.busy() || piece < 0 || std::size_t(piece) >= pieces_.size() || sewingStep_ < 0)
+    return {};
+  const SewStep& step =
+      document_.pipeline().pieces()[std::size_t(piece)]->sewing().steps[std::size_t(sewingStep_)];
+  return QString("%1, level %2").arg(toString(step.kind)).arg(step.level);
+}
+
 void MeshView::rebuildReplay() {
   const int piece = document_.currentPiece();
   sewingShown_ = 0;
@@ -178,8 +202,8 @@ void MeshView::rebuildReplay() {
   const FragmentMesher& m = *document_.pipeline().pieces()[std::size_t(piece)];
   const SewStep& step = m.sewing().steps[std::size_t(sewingStep_)];
   sewingShown_ = std::min(step.end, m.sewing().soup.size());
-  setData(sewing_, soupRange(m.cloud(), m.sewing().soup, 0, step.end, step.begin,
-                             QColor(200, 200, 210), QColor(255, 90, 40)));
+  setData(sewing_, smooth(soupRange(m.cloud(), m.sewing().soup, 0, step.end, step.begin,
+                                    QColor(200, 200, 210), QColor(255, 90, 40))));
 }
 
 void MeshView::setLayerVisible(Layer layer, bool visible) {
@@ -301,7 +325,7 @@ void MeshView::rebuildSelection() {
       which.resize(m.sewing().soup.size());
       std::iota(which.begin(), which.end(), std::size_t{0});
     }
-    setData(pieces_[i].mesh, soupTriangles(m.cloud(), m.sewing().soup, which, QColor()));
+    setData(pieces_[i].mesh, smooth(soupTriangles(m.cloud(), m.sewing().soup, which, QColor())));
     // Inside faces show through the holes of an isolated cone: light both sides.
     pieces_[i].mesh->GetProperty()->SetBackfaceCulling(false);
   }
@@ -318,7 +342,7 @@ void MeshView::ensureMc() {
     if (p.mcSurface) continue;
     computed = true;
     p.mcSurface = marchingCubes(pipeline.mask(i), frame);
-    p.mc = addActor(mcSurface(*p.mcSurface, QColor(200, 200, 200)));
+    p.mc = addActor(smooth(mcSurface(*p.mcSurface, QColor(200, 200, 200))));
     p.mc->GetMapper()->ScalarVisibilityOff();
     p.mc->GetProperty()->SetColor(0.82, 0.82, 0.85);
   }

@@ -59,6 +59,9 @@ class MeshView : public QWidget {
   void setSewingStep(int step);
   int sewingStep() const { return sewingStep_; }
   int sewingStepCount() const;
+  /// Triangles of the replay at the current step (shown or not) and that step's kind.
+  std::size_t replayTriangles() const { return sewingShown_; }
+  QString replayStepKind() const;
   /// Triangles (or points) a layer shows now, summed over the pieces drawn.
   std::size_t shownCount(Layer layer) const;
 

@@ -172,9 +172,12 @@ void SliceView::paintEvent(QPaintEvent*) {
     const bool known = std::size_t(p.piece) < document_.styles().size();
     if (known && !document_.style(std::size_t(p.piece)).visible) continue;
     const QColor color = known ? document_.style(std::size_t(p.piece)).color : QColor(255, 200, 0);
-    painter.setPen(QPen(color, 2));
-    for (const Contour& c : p.outer)
-      if (c.slice == slice_) drawContour(c);
+    // A dark halo under the fragment colour keeps the contour visible on white cortex.
+    for (const QPen& pen : {QPen(QColor(0, 0, 0, 200), 4), QPen(color.lighter(130), 2)}) {
+      painter.setPen(pen);
+      for (const Contour& c : p.outer)
+        if (c.slice == slice_) drawContour(c);
+    }
     if (!showInner_) continue;
     painter.setPen(QPen(QColor(255, 60, 200), 1.5, Qt::DashLine));
     for (const Contour& c : p.inner)

@@ -41,7 +41,7 @@ class SliceView : public QWidget {
   /// Outer contours drawn on the current slice (tests).
   std::size_t shownContours() const;
 
-  QSize sizeHint() const override { return {420, 420}; }
+  QSize sizeHint() const override { return {300, 300}; }
 
  signals:
   void sliceChanged(int slice);

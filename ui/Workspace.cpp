@@ -48,7 +48,8 @@ Workspace loadWorkspace(const std::filesystem::path& path) {
   try {
     w.input = j.value("input", "");
     w.labels = j.value("labels", "");
-    for (const auto& [key, value] : j.value("options", json::object()).items()) {
+    const json options = j.value("options", json::object());
+    for (const auto& [key, value] : options.items()) {
       const Parameter* p = findParameter(key);
       if (!p) throw InputError("the workspace names an unknown option '" + key + "'");
       setParameter(w.options, *p, value.get<double>());

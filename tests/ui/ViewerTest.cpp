@@ -24,6 +24,7 @@
 
 using namespace fm;
 using namespace fm::ui;
+using fm::ui::test::checkAgainstBaseline;
 
 class ViewerTest : public QObject {
   Q_OBJECT
@@ -154,7 +155,12 @@ class ViewerTest : public QObject {
     window_->controller().setParameter("patches.finish_factor", 2.5);
     QVERIFY(window_->controller().waitForIdle());
     window_->saveWorkspaceTo(path);
-    const Workspace w = loadWorkspace(path);
+    Workspace w;
+    try {
+      w = loadWorkspace(path);
+    } catch (const std::exception& e) {
+      QFAIL(e.what());
+    }
     QCOMPARE(QString::fromStdString(w.input), QString("phantom:patella"));
     for (const Parameter& p : parameters())
       QCOMPARE(p.get(w.options), p.get(window_->controller().options()));
