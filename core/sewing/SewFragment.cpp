@@ -153,7 +153,8 @@ class Sewer {
   std::vector<Job> caps_;
   std::vector<Vec3> positions_;
   std::unordered_map<int, std::vector<std::size_t>> slabIndex_;  ///< soup triangles per pair
-  bool strict_ = true;  ///< fillHole accepts only crossing-free tilings (first attempt)
+  bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
+  bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
 };
 
 bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
@@ -514,13 +515,16 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     polylines.resize(polyBefore);
   };
   const std::size_t tried = std::min(kBridgesTried, bridges.size());
-  if (strict_) {
+  // The search over bridges is exponential in the saddle's nesting: only the outermost saddle
+  // of a fill compares its bridges, nested ones take the first that closes.
+  if (strict_ || comparingBridges_) {
     for (std::size_t c = 0; c < tried; ++c) {
       if (tryBridge(c)) return true;
       undo();
     }
     return false;
   }
+  comparingBridges_ = true;
   std::optional<std::size_t> best;
   std::size_t bestCrossings = 0;
   const std::size_t crossingFills = result_.counts.crossingFills;
@@ -537,6 +541,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     result_.counts.crossingFills = crossingFills;  // trials are not fills
     if (best && bestCrossings == 0) break;
   }
+  comparingBridges_ = false;
   return best && tryBridge(*best);
 }
 
