@@ -11,7 +11,7 @@ fragmesh_configure_target(test_ui)
 vtk_module_autoinit(TARGETS test_ui MODULES ${VTK_LIBRARIES})
 
 set(ui_tests openPatella sewingReplayEnd sewingThresholdReRunsOnlySewing pickIsolatesCone
-  workspaceRoundTrip exportAll imageSlices imageConesLevel1 imagePatches imageMesh)
+  badInputKeepsResults runKeepsGuiResponsive workspaceRoundTrip exportAll imageSlices imageConesLevel1 imagePatches imageMesh)
 foreach(t ${ui_tests})
   add_test(NAME ui.${t}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh $<TARGET_FILE:test_ui> ${t})

@@ -15,9 +15,11 @@
 #include "ui/Workspace.h"
 
 #include <QApplication>
+#include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
 #include <filesystem>
 #include <memory>
@@ -147,6 +149,45 @@ class ViewerTest : public QObject {
     view.setLod(0);
     view.setIsolate(false);
     QCOMPARE(view.shownCount(Layer::Mesh), soup.size());
+  }
+
+  void badInputKeepsResults() {
+    render3d({Layer::Mesh});
+    const std::size_t shown = window_->meshView().shownCount(Layer::Mesh);
+    QSignalSpy failed(&window_->document(), &Document::failed);
+    window_->controller().open("/nonexistent/ct.nii.gz");
+    QVERIFY(window_->controller().waitForIdle());
+    QCOMPARE(failed.count(), 1);
+    QVERIFY2(failed.at(0).at(1).toString().contains("nonexistent"),
+             qPrintable(failed.at(0).at(1).toString()));
+    // The study that was open stays open, and what was drawn stays drawn.
+    QCOMPARE(window_->document().input(), QString("phantom:patella"));
+    QCOMPARE(window_->meshView().shownCount(Layer::Mesh), shown);
+  }
+
+  void runKeepsGuiResponsive() {
+    render3d({Layer::Mesh});
+    const std::size_t shown = window_->meshView().shownCount(Layer::Mesh);
+    int ticks = 0;
+    QTimer timer;
+    connect(&timer, &QTimer::timeout, [&] { ++ticks; });
+    timer.start(1);
+    window_->controller().setParameter("tree.max_leaf_points", 200);
+    window_->controller().runNow();
+    QVERIFY(window_->document().busy());
+    // While the worker runs, the view still shows the previous mesh.
+    QCOMPARE(window_->meshView().shownCount(Layer::Mesh), shown);
+    window_->controller().cancel();
+    QVERIFY(window_->controller().waitForIdle());
+    QVERIFY(!window_->document().busy());
+    QVERIFY(ticks > 0);
+    QCOMPARE(window_->meshView().shownCount(Layer::Mesh), shown);
+    // A run after a cancel brings every stage up to date.
+    window_->controller().setParameter("tree.max_leaf_points", 200);
+    window_->controller().runNow();
+    QVERIFY(window_->controller().waitForIdle());
+    QVERIFY(window_->document().hasResults());
+    QVERIFY(window_->meshView().maxConeLevel() >= 2);
   }
 
   void workspaceRoundTrip() {
