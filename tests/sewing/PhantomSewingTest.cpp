@@ -74,16 +74,16 @@ TEST_P(PhantomSewing, EveryFragmentIsClosedManifoldOutwardAndFreeOfIntersections
   expectEveryFragmentValid(GetParam());
 }
 
-// Known gaps. Long bone (and "touching"): near the fracture ends the contours jump between
-// slices and the patch stage's strips cross each other (patch-patch pairs), which the sewing
-// fills then meet; the long bone's shaft gets patch triangles that reuse a half-edge (refused by
-// the guard, counted in rejectedPatchTriangles) and keeps a non-manifold fallback closing.
-// Mixed: its two small tibia fragments close but keep one non-manifold vertex each: in
-// tibia-proximal a patch fans a 4-point island contour to one point of the next slice (a cone
-// touching the surface at that point); in tibia-distal a point with two patch fans (one per
-// branch) gets its two gaps paired wrongly by the rotation key in SlabHoles.cpp, so each fan closes
-// on itself. Enable these when the slice-pair crossing check (DESIGN.md, "Slice pairs are the unit
-// of correctness") and an angular pinch-vertex order are in.
+// Known gaps. Patch triangles that cross in their slice pair or reuse a half-edge are now set
+// aside before sewing and their holes re-tiled crossing-aware (SewFragment.cpp, prunePatches),
+// which takes the truth-label long bone's distal and proximal tibia and the touching radius-distal
+// to 0 self-intersections. Left: tibia-shaft (a branch fill crossing patch triangles on slice pair
+// 24, 3 non-manifold vertices where a 40-triangle patch fan meets the branch and fallback fills),
+// touching radius-proximal (a seam fill that no tiling of its hole keeps off the patch, slice
+// pairs 15-16), and the mixed tibias' one non-manifold vertex each (tibia-proximal: a 4-point
+// island contour fanned to one point; tibia-distal: a point with two patch fans whose gaps the
+// rotation key in SlabHoles.cpp pairs wrongly; a folded angular key was tried and made the long
+// bone worse). Enable these when they pass.
 TEST(PhantomSewingKnownGaps, DISABLED_LongBone) {
   expectEveryFragmentValid(PhantomKind::LongBone);
 }
