@@ -541,8 +541,10 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     result_.counts.crossingFills = crossingFills;  // trials are not fills
     if (best && bestCrossings == 0) break;
   }
+  // The kept bridge is re-run the way it was tried (nested saddles first come).
+  const bool filled = best && tryBridge(*best);
   comparingBridges_ = false;
-  return best && tryBridge(*best);
+  return filled;
 }
 
 void Sewer::runJob(const Job& job) {
