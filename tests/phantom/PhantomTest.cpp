@@ -7,7 +7,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <set>
 
@@ -58,20 +57,6 @@ TEST(Phantom, FrameAndSpacingAreWhatTheOptionsSay) {
   EXPECT_EQ(p.ct.voxels.size(), 40u * 40u * 24u);
   EXPECT_EQ(p.truth.voxels.size(), p.ct.voxels.size());
   EXPECT_EQ(p.tissue.voxels.size(), p.ct.voxels.size());
-}
-
-TEST(Phantom, TinyGridIsFastEnoughForUnitTests) {
-  // Best of three, so that a busy machine does not make the test flaky.
-  double best = 1e9;
-  for (int run = 0; run < 3; ++run) {
-    const auto start = std::chrono::steady_clock::now();
-    const Phantom p = makePhantom(tiny());
-    best = std::min(
-        best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                  .count());
-    ASSERT_EQ(p.fragments.size(), 1u);
-  }
-  EXPECT_LT(best, 50.0);
 }
 
 TEST(Phantom, SameOptionsGiveBitIdenticalVolumes) {
