@@ -2,9 +2,20 @@
 
 #include <QColorDialog>
 #include <QHeaderView>
+#include <QIcon>
+#include <QPixmap>
 
 namespace fm::ui {
 namespace {
+
+/// A swatch rather than a cell background: the selection highlight would hide a background.
+QIcon swatch(const QColor& color) {
+  QPixmap pixmap(28, 14);
+  pixmap.fill(color);
+  QIcon icon(pixmap);
+  icon.addPixmap(pixmap, QIcon::Selected);  // untinted in the selected row
+  return icon;
+}
 
 QTableWidgetItem* readOnly(const QString& text) {
   auto* item = new QTableWidgetItem(text);
@@ -38,7 +49,7 @@ FragmentTable::FragmentTable(Document& document, QWidget* parent)
   connect(&document_, &Document::styleChanged, this, [this](std::size_t piece) {
     if (int(piece) >= rowCount()) return;
     filling_ = true;
-    item(int(piece), Color)->setBackground(document_.style(piece).color);
+    item(int(piece), Color)->setIcon(swatch(document_.style(piece).color));
     filling_ = false;
   });
   connect(this, &QTableWidget::itemSelectionChanged, this, [this] {
@@ -58,7 +69,7 @@ void FragmentTable::rebuild() {
     show->setCheckState(style.visible ? Qt::Checked : Qt::Unchecked);
     setItem(row, Visible, show);
     auto* color = readOnly({});
-    color->setBackground(style.color);
+    color->setIcon(swatch(style.color));
     setItem(row, Color, color);
     setItem(row, Label, readOnly(QString::number(m.contours().label)));
     setItem(row, Piece, readOnly(QString::number(m.contours().piece)));

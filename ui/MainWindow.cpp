@@ -406,6 +406,12 @@ void MainWindow::saveModeScreenshots(const std::filesystem::path& folder) {
   QApplication::processEvents();
   save(sliceView_->grab().toImage(), "slices.png");
   sliceView_->setShowInner(false);
+  sliceView_->setAxis(SliceAxis::Coronal);
+  sliceView_->setWindowLevel(softTissuePreset());
+  QApplication::processEvents();
+  save(sliceView_->grab().toImage(), "slices-coronal.png");
+  sliceView_->setAxis(SliceAxis::Axial);
+  sliceView_->setWindowLevel(bonePreset());
 }
 
 }  // namespace fm::ui

@@ -24,6 +24,7 @@ SliceView::SliceView(Document& document, QWidget* parent) : QWidget(parent), doc
     update();
   });
   connect(&document_, &Document::styleChanged, this, [this] { update(); });
+  connect(&document_, &Document::busyChanged, this, [this] { update(); });
 }
 
 void SliceView::takeStudy() {
@@ -124,7 +125,9 @@ void SliceView::paintEvent(QPaintEvent*) {
   painter.fillRect(rect(), QColor(16, 16, 20));
   if (!ct_ || sliceCount() == 0) {
     painter.setPen(QColor(200, 200, 200));
-    painter.drawText(rect(), Qt::AlignCenter, tr("Open a study (File ▸ Open, or Help ▸ Examples)"));
+    painter.drawText(
+        rect(), Qt::AlignCenter | Qt::TextWordWrap,
+        document_.busy() ? tr("Loading…") : tr("Open a study: File ▸ Open, or Help ▸ Examples"));
     return;
   }
   const QImage image = sliceImage();

@@ -23,6 +23,7 @@ TuningPanel::TuningPanel(Controller& controller, QWidget* parent)
   auto* outer = new QVBoxLayout(this);
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   auto* content = new QWidget;
   auto* layout = new QVBoxLayout(content);
   std::map<Stage, QFormLayout*> groups;
@@ -78,6 +79,9 @@ TuningPanel::TuningPanel(Controller& controller, QWidget* parent)
           [this, box, param] { box->setValue(param->get(controller_.options())); });
       editor = box;
     }
+    // Spin boxes size themselves for their widest value (1e7 mm³); the dock is narrower.
+    editor->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    editor->setMinimumWidth(90);
     editor->setObjectName(QString::fromUtf8(p.key.data(), qsizetype(p.key.size())));
     const QString help = QString::fromUtf8(p.help.data(), qsizetype(p.help.size()));
     editor->setToolTip(help);
