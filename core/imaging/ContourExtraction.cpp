@@ -28,15 +28,15 @@ struct Box {
   }
 };
 
-/// The mask of one label inside its bounding box, padded by one empty voxel in i and j so every
-/// marching-squares contour closes.
+/// The voxels of an image equal to one value inside their bounding box, as a 0/1 mask padded by
+/// one empty voxel in i and j so every marching-squares contour closes.
 struct LabelCrop {
   MaskImage::Pointer mask;
-  std::array<long, 3> offset;  ///< global index of the crop's voxel (0, 0, 0)
+  std::array<long, 3> offset;  ///< index, in the source image, of the crop's voxel (0, 0, 0)
 };
 
-LabelCrop cropLabel(const LabelImage& labels, int label, const Box& box) {
-  const auto full = labels.GetLargestPossibleRegion().GetSize();
+LabelCrop cropValue(const LabelImage& source, std::uint16_t value, const Box& box) {
+  const auto full = source.GetLargestPossibleRegion().GetSize();
   LabelCrop crop;
   crop.offset = {box.lo[0] - 1, box.lo[1] - 1, box.lo[2]};
   MaskImage::SizeType size;
@@ -46,12 +46,12 @@ LabelCrop cropLabel(const LabelImage& labels, int label, const Box& box) {
   crop.mask = MaskImage::New();
   crop.mask->SetRegions(size);
   crop.mask->Allocate(true);
-  const std::uint16_t* src = labels.GetBufferPointer();
+  const std::uint16_t* src = source.GetBufferPointer();
   std::uint8_t* dst = crop.mask->GetBufferPointer();
   for (long k = box.lo[2]; k <= box.hi[2]; ++k)
     for (long j = box.lo[1]; j <= box.hi[1]; ++j)
       for (long i = box.lo[0]; i <= box.hi[0]; ++i)
-        if (src[(k * full[1] + j) * full[0] + i] == label)
+        if (src[(k * full[1] + j) * full[0] + i] == value)
           dst[((k - crop.offset[2]) * size[1] + (j - crop.offset[1])) * size[0] + (i - crop.offset[0])] = 1;
   return crop;
 }
@@ -119,7 +119,7 @@ std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOption
     if (!options.labels.empty() &&
         std::find(options.labels.begin(), options.labels.end(), label) == options.labels.end())
       continue;
-    LabelCrop crop = cropLabel(labels, label, box);
+    const LabelCrop crop = cropValue(labels, static_cast<std::uint16_t>(label), box);
     auto components = itk::ConnectedComponentImageFilter<MaskImage, LabelImage>::New();
     components->SetInput(crop.mask);
     components->SetFullyConnected(true);
@@ -144,21 +144,9 @@ std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOption
       piece.label = label;
       piece.piece = static_cast<int>(p);
       piece.voxels = b.voxels;
-      piece.offset = {crop.offset[0] + b.lo[0] - 1, crop.offset[1] + b.lo[1] - 1, crop.offset[2] + b.lo[2]};
-      MaskImage::SizeType extent;
-      extent[0] = b.hi[0] - b.lo[0] + 3;
-      extent[1] = b.hi[1] - b.lo[1] + 3;
-      extent[2] = b.hi[2] - b.lo[2] + 1;
-      piece.mask = MaskImage::New();
-      piece.mask->SetRegions(extent);
-      piece.mask->Allocate(true);
-      const auto value = static_cast<std::uint16_t>(p + 1);
-      std::uint8_t* dst = piece.mask->GetBufferPointer();
-      for (long k = b.lo[2]; k <= b.hi[2]; ++k)
-        for (long j = b.lo[1]; j <= b.hi[1]; ++j)
-          for (long i = b.lo[0]; i <= b.hi[0]; ++i)
-            if (pieces->GetBufferPointer()[(k * size[1] + j) * size[0] + i] == value)
-              dst[((k - b.lo[2]) * extent[1] + (j - b.lo[1] + 1)) * extent[0] + (i - b.lo[0] + 1)] = 1;
+      LabelCrop own = cropValue(*pieces, static_cast<std::uint16_t>(p + 1), b);
+      piece.mask = own.mask;
+      for (int d = 0; d < 3; ++d) piece.offset[d] = crop.offset[d] + own.offset[d];
       result.push_back(std::move(piece));
     }
   }
