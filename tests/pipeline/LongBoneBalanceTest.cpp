@@ -1,0 +1,52 @@
+// Issue 3: on the long-bone phantom (its detail sits at the fragment ends), adaptive subdivision
+// keeps the leaves balanced. Prints min / median / max points per leaf for each fragment.
+#include "core/imaging/GridConversion.h"
+#include "core/phantom/Phantom.h"
+#include "core/pipeline/Pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace fm {
+namespace {
+
+TEST(LongBonePhantom, AdaptiveLeavesStayBalanced) {
+  PhantomOptions o;
+  o.kind = PhantomKind::LongBone;
+  const Phantom phantom = makePhantom(o);
+  Study study;
+  study.ct = toItkImage(phantom.ct);
+  Pipeline pipeline;
+  pipeline.setStudy(study, toItkImage(phantom.truth));
+  PipelineOptions options;
+  options.tree.maxLeafPoints = 400;  // small enough that every fragment is split adaptively
+  pipeline.setOptions(options);
+  pipeline.run();
+  ASSERT_EQ(pipeline.pieces().size(), phantom.fragments.size());
+  for (const auto& piece : pipeline.pieces()) {
+    const TetraTree& tree = piece->tree();
+    std::vector<std::size_t> sizes;
+    for (NodeId leaf : tree.leaves())
+      if (tree.node(leaf).pointCount() > 0) sizes.push_back(tree.node(leaf).pointCount());
+    std::sort(sizes.begin(), sizes.end());
+    ASSERT_FALSE(sizes.empty());
+    const std::size_t median = sizes[sizes.size() / 2];
+    std::printf("longbone fragment %d: %zu points, %zu non-empty leaves, depth %d, points per leaf "
+                "min/median/max %zu / %zu / %zu\n",
+                piece->contours().label, piece->cloud().size(), sizes.size(), tree.depth(), sizes.front(),
+                median, sizes.back());
+    // No leaf holds more than the limit unless the depth limit stopped it, and the median leaf is
+    // a fair share of the limit: the dense ends were split further than the shaft.
+    for (NodeId leaf : tree.leaves()) {
+      if (tree.node(leaf).level < options.tree.maxDepth) {
+        EXPECT_LE(tree.node(leaf).pointCount(), options.tree.maxLeafPoints);
+      }
+    }
+    EXPECT_GE(median * 10, options.tree.maxLeafPoints);
+  }
+}
+
+}  // namespace
+}  // namespace fm
