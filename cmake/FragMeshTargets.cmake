@@ -11,6 +11,9 @@ function(fragmesh_configure_target target)
     target_compile_options(${target} PRIVATE -fsanitize=${FRAGMESH_SANITIZER} -fno-omit-frame-pointer
       -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${FRAGMESH_SANITIZER})
+    # GCC 12's -Wmaybe-uninitialized gives false positives once sanitizer instrumentation is
+    # inlined into third-party templates (OpenMesh's vectors); the sanitizers check this at run time.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   endif()
 endfunction()
 
