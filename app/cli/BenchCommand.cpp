@@ -4,11 +4,11 @@
 // do not time anything.
 #include "Commands.h"
 #include "ParameterFlags.h"
-#include "core/pipeline/StudySource.h"
 #include "core/compare/MarchingCubes.h"
 #include "core/geometry/AtomicFile.h"
 #include "core/mesh/Export.h"
 #include "core/pipeline/Pipeline.h"
+#include "core/pipeline/StudySource.h"
 
 #include <nlohmann/json.hpp>
 
@@ -24,7 +24,9 @@ using nlohmann::json;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 double peakRssBytes() {
   rusage usage{};
@@ -72,21 +74,24 @@ void runBench(const BenchFlags& flags) {
             {"grid", {size[0], size[1], size[2]}},
             {"input_bytes", inputBytes},
             {"threads", flags.threads},
-            {"stages", {{"load", loadSeconds},
-                        {"segmentation", pipeline.seconds(Stage::Segmentation)},
-                        {"contours", pipeline.seconds(Stage::Contours)}}},
+            {"stages",
+             {{"load", loadSeconds},
+              {"segmentation", pipeline.seconds(Stage::Segmentation)},
+              {"contours", pipeline.seconds(Stage::Contours)}}},
             {"pipeline_wall_seconds", pipelineSeconds}};
   StageSeconds sum{};
   double oursTotal = 0, mcTotal = 0, exportTotal = 0;
   std::size_t points = 0, triangles = 0, mcTriangles = 0;
-  const fs::path scratch = fs::temp_directory_path() / ("fragmesh-bench-" + std::to_string(::getpid()));
+  const fs::path scratch =
+      fs::temp_directory_path() / ("fragmesh-bench-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
-  std::printf("%5s %5s %8s %9s %9s %9s %9s %7s\n", "label", "piece", "points", "triangles", "MC tris",
-              "ours (s)", "MC (s)", "ratio");
+  std::printf("%5s %5s %8s %9s %9s %9s %9s %7s\n", "label", "piece", "points", "triangles",
+              "MC tris", "ours (s)", "MC (s)", "ratio");
   for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
     const FragmentMesher& m = *pipeline.pieces()[i];
     double ours = pipeline.contourSeconds(i);
-    for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing}) ours += m.seconds()[index(s)];
+    for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing})
+      ours += m.seconds()[index(s)];
     for (std::size_t s = 0; s < kStageCount; ++s) sum[s] += m.seconds()[s];
     const auto te = Clock::now();
     exportMesh(m.cloud(), m.sewing().soup, scratch / "piece.stl", {});
@@ -114,8 +119,9 @@ void runBench(const BenchFlags& flags) {
                            {"mc_seconds", mc.seconds},
                            {"ratio_to_mc", mc.seconds > 0 ? ours / mc.seconds : 0.0},
                            {"valid", m.report().valid()}});
-    std::printf("%5d %5d %8zu %9zu %9zu %9.4f %9.4f %7.2f\n", m.contours().label, m.contours().piece, m.cloud().size(),
-                m.sewing().soup.size(), mc.triangles.size(), ours, mc.seconds, mc.seconds > 0 ? ours / mc.seconds : 0.0);
+    std::printf("%5d %5d %8zu %9zu %9zu %9.4f %9.4f %7.2f\n", m.contours().label,
+                m.contours().piece, m.cloud().size(), m.sewing().soup.size(), mc.triangles.size(),
+                ours, mc.seconds, mc.seconds > 0 ? ours / mc.seconds : 0.0);
   }
   fs::remove_all(scratch);
   for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing, Stage::Validation})
@@ -124,12 +130,19 @@ void runBench(const BenchFlags& flags) {
 
   // Live latencies: what a slider move in the viewer costs.
   const double resew = latency(pipeline, [](PipelineOptions& o) { o.sewing.maxGapMm += 0.5; });
-  const double repatch = latency(pipeline, [](PipelineOptions& o) { o.patches.finishFactor += 0.25; });
+  const double repatch =
+      latency(pipeline, [](PipelineOptions& o) { o.patches.finishFactor += 0.25; });
   const double recluster = latency(pipeline, [&](PipelineOptions& o) {
-    o.clusterDistanceMm = (o.clusterDistanceMm > 0 ? o.clusterDistanceMm : pipeline.pieces().front()->clusterDistanceMm()) + 0.5;
+    o.clusterDistanceMm =
+        (o.clusterDistanceMm > 0 ? o.clusterDistanceMm
+                                 : pipeline.pieces().front()->clusterDistanceMm()) +
+        0.5;
   });
   const double retree = latency(pipeline, [](PipelineOptions& o) { o.tree.maxLeafPoints += 100; });
-  j["latency_seconds"] = {{"resew", resew}, {"repatch", repatch}, {"recluster", recluster}, {"remesh_from_contours", retree}};
+  j["latency_seconds"] = {{"resew", resew},
+                          {"repatch", repatch},
+                          {"recluster", recluster},
+                          {"remesh_from_contours", retree}};
   j["totals"] = {{"contour_points", points},
                  {"triangles", triangles},
                  {"mc_triangles", mcTriangles},
@@ -139,27 +152,35 @@ void runBench(const BenchFlags& flags) {
                  {"seconds_per_point", points ? oursTotal / double(points) : 0.0},
                  {"peak_rss_bytes", peakRssBytes()},
                  {"peak_rss_over_input", peakRssBytes() / inputBytes}};
-  std::printf("total: %zu points, %zu triangles (MC %zu, %.2fx), ours %.3f s vs MC %.3f s (ratio %.2f), %.2f us/point\n",
-              points, triangles, mcTriangles, mcTriangles ? double(triangles) / double(mcTriangles) : 0.0, oursTotal,
-              mcTotal, mcTotal > 0 ? oursTotal / mcTotal : 0.0, points ? 1e6 * oursTotal / double(points) : 0.0);
-  std::printf("latency: re-sew %.1f ms, re-patch %.1f ms, re-cluster %.1f ms, re-mesh from contours %.1f ms\n",
-              1e3 * resew, 1e3 * repatch, 1e3 * recluster, 1e3 * retree);
-  std::printf("peak memory %.0f MiB = %.2fx the input volume (%.0f MiB as float)\n", peakRssBytes() / 1048576,
-              peakRssBytes() / inputBytes, inputBytes / 1048576);
+  std::printf(
+      "total: %zu points, %zu triangles (MC %zu, %.2fx), ours %.3f s vs MC %.3f s (ratio %.2f), "
+      "%.2f us/point\n",
+      points, triangles, mcTriangles, mcTriangles ? double(triangles) / double(mcTriangles) : 0.0,
+      oursTotal, mcTotal, mcTotal > 0 ? oursTotal / mcTotal : 0.0,
+      points ? 1e6 * oursTotal / double(points) : 0.0);
+  std::printf(
+      "latency: re-sew %.1f ms, re-patch %.1f ms, re-cluster %.1f ms, re-mesh from contours %.1f "
+      "ms\n",
+      1e3 * resew, 1e3 * repatch, 1e3 * recluster, 1e3 * retree);
+  std::printf("peak memory %.0f MiB = %.2fx the input volume (%.0f MiB as float)\n",
+              peakRssBytes() / 1048576, peakRssBytes() / inputBytes, inputBytes / 1048576);
   if (!flags.out.empty())
-    writeFileAtomically(flags.out, [&](std::ostream& out) { out << j.dump(1) << "\n"; }, {flags.input});
+    writeFileAtomically(flags.out, [&](std::ostream& out) { out << j.dump(1) << "\n"; },
+                        {flags.input});
 }
 
 }  // namespace
 
 void addBenchCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("bench", "Measure every stage, the live latencies and marching cubes on one study");
+  auto* cmd = app.add_subcommand(
+      "bench", "Measure every stage, the live latencies and marching cubes on one study");
   auto flags = std::make_shared<BenchFlags>();
   cmd->add_option("INPUT", flags->input, "DICOM folder, volume file or phantom:KIND")->required();
   cmd->add_option("--labels", flags->labels, "label map to use instead of segmenting");
   cmd->add_option("--json", flags->out, "JSON file to write the measurements to");
   cmd->add_option("--label", flags->labelsWanted, "only these labels (repeatable)");
-  cmd->add_option("--threads", flags->threads, "worker threads for the pieces (0 = all cores)")->capture_default_str();
+  cmd->add_option("--threads", flags->threads, "worker threads for the pieces (0 = all cores)")
+      ->capture_default_str();
   flags->params.add(*cmd);
   cmd->callback([flags] { runBench(*flags); });
 }

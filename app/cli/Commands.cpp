@@ -1,7 +1,6 @@
 #include "Commands.h"
 
 #include "ParameterFlags.h"
-#include "core/pipeline/StudySource.h"
 #include "core/geometry/AtomicFile.h"
 #include "core/geometry/Error.h"
 #include "core/imaging/ContourExtraction.h"
@@ -9,6 +8,7 @@
 #include "core/imaging/ImageWrite.h"
 #include "core/imaging/Segmentation.h"
 #include "core/phantom/Phantom.h"
+#include "core/pipeline/StudySource.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,7 +26,8 @@ json gridJson(const HuImage& ct) {
   const auto size = ct.GetLargestPossibleRegion().GetSize();
   const GridFrame f = gridFrameOf(ct);
   json dir = json::array();
-  for (int r = 0; r < 3; ++r) dir.push_back({f.direction(r, 0), f.direction(r, 1), f.direction(r, 2)});
+  for (int r = 0; r < 3; ++r)
+    dir.push_back({f.direction(r, 0), f.direction(r, 1), f.direction(r, 2)});
   return {{"size", {size[0], size[1], size[2]}},
           {"spacing_mm", {f.spacing[0], f.spacing[1], f.spacing[2]}},
           {"origin_mm", {f.origin[0], f.origin[1], f.origin[2]}},
@@ -35,7 +36,8 @@ json gridJson(const HuImage& ct) {
 }
 
 void writeJson(const fs::path& path, const json& j, const std::vector<fs::path>& inputs) {
-  writeFileAtomically(path, [&](std::ostream& out) { out << j.dump(1) << "\n"; }, inputs);
+  writeFileAtomically(
+      path, [&](std::ostream& out) { out << j.dump(1) << "\n"; }, inputs);
 }
 
 struct Labelled {
@@ -45,8 +47,8 @@ struct Labelled {
   bool segmented = false;
 };
 
-Labelled labelStudy(const std::string& input, const std::string& labelsPath, const std::string& series,
-                    const SegmentationOptions& options) {
+Labelled labelStudy(const std::string& input, const std::string& labelsPath,
+                    const std::string& series, const SegmentationOptions& options) {
   LoadOptions load;
   if (!series.empty()) load.seriesUid = series;
   Labelled out;
@@ -67,7 +69,9 @@ Labelled labelStudy(const std::string& input, const std::string& labelsPath, con
 
 void printFragments(const std::vector<FragmentInfo>& fragments) {
   std::printf("%6s %12s %14s\n", "label", "voxels", "volume (cm³)");
-  for (const auto& f : fragments) std::printf("%6d %12lld %14.2f\n", f.label, static_cast<long long>(f.voxels), f.volumeMm3 / 1000);
+  for (const auto& f : fragments)
+    std::printf("%6d %12lld %14.2f\n", f.label, static_cast<long long>(f.voxels),
+                f.volumeMm3 / 1000);
 }
 
 }  // namespace
@@ -79,7 +83,8 @@ void addInfoCommand(CLI::App& app) {
     bool json = false;
   };
   auto flags = std::make_shared<Flags>();
-  cmd->add_option("INPUT", flags->input, "DICOM folder, volume file (.nii, .nii.gz, .nrrd, .mha) or phantom:KIND")
+  cmd->add_option("INPUT", flags->input,
+                  "DICOM folder, volume file (.nii, .nii.gz, .nrrd, .mha) or phantom:KIND")
       ->required();
   cmd->add_option("--series", flags->series, "DICOM series UID (default: the largest series)");
   cmd->add_flag("--json", flags->json, "print JSON instead of text");
@@ -89,12 +94,17 @@ void addInfoCommand(CLI::App& app) {
     const StudySource src = openStudy(flags->input, load);
     const Study& s = src.study;
     const auto [lo, hi] = valueRange(*s.ct);
-    json j = {{"source", s.source.string()}, {"grid", gridJson(*s.ct)}, {"values", {{"unit", "HU"}, {"min", lo}, {"max", hi}}}};
+    json j = {{"source", s.source.string()},
+              {"grid", gridJson(*s.ct)},
+              {"values", {{"unit", "HU"}, {"min", lo}, {"max", hi}}}};
     if (!s.seriesUid.empty()) {
       j["series_uid"] = s.seriesUid;
       j["series_description"] = s.seriesDescription;
       for (const DicomSeries& d : s.allSeries)
-        j["all_series"].push_back({{"uid", d.uid}, {"description", d.description}, {"modality", d.modality}, {"slices", d.files.size()}});
+        j["all_series"].push_back({{"uid", d.uid},
+                                   {"description", d.description},
+                                   {"modality", d.modality},
+                                   {"slices", d.files.size()}});
     }
     if (!s.note.empty()) j["note"] = s.note;
     if (flags->json) {
@@ -105,9 +115,9 @@ void addInfoCommand(CLI::App& app) {
     const GridFrame f = gridFrameOf(*s.ct);
     std::printf("source:   %s\n", s.source.string().c_str());
     for (const DicomSeries& d : s.allSeries)
-      std::printf("series:   %s %s (%s, %zu slices)%s\n", d.uid == s.seriesUid ? "*" : " ", d.uid.c_str(),
-                  d.description.empty() ? "no description" : d.description.c_str(), d.files.size(),
-                  d.uid == s.seriesUid ? "  <- loaded" : "");
+      std::printf("series:   %s %s (%s, %zu slices)%s\n", d.uid == s.seriesUid ? "*" : " ",
+                  d.uid.c_str(), d.description.empty() ? "no description" : d.description.c_str(),
+                  d.files.size(), d.uid == s.seriesUid ? "  <- loaded" : "");
     std::printf("grid:     %zu x %zu x %zu voxels\n", size[0], size[1], size[2]);
     std::printf("spacing:  %.4g x %.4g x %.4g mm\n", f.spacing[0], f.spacing[1], f.spacing[2]);
     std::printf("origin:   (%.2f, %.2f, %.2f) mm, LPS\n", f.origin[0], f.origin[1], f.origin[2]);
@@ -117,7 +127,8 @@ void addInfoCommand(CLI::App& app) {
 }
 
 void addPhantomCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("phantom", "Write a synthetic CT phantom (and its true fragment labels)");
+  auto* cmd =
+      app.add_subcommand("phantom", "Write a synthetic CT phantom (and its true fragment labels)");
   struct Flags {
     PhantomOptions options;
     std::string kind = "patella", out, labelsOut;
@@ -126,18 +137,21 @@ void addPhantomCommand(CLI::App& app) {
   };
   auto flags = std::make_shared<Flags>();
   cmd->add_option("--kind", flags->kind, "one of: " + phantomKindNames())->capture_default_str();
-  cmd->add_option("--out", flags->out, "CT volume to write (.nii.gz, .nii, .nrrd, .mha)")->required();
+  cmd->add_option("--out", flags->out, "CT volume to write (.nii.gz, .nii, .nrrd, .mha)")
+      ->required();
   cmd->add_option("--labels-out", flags->labelsOut, "true fragment labels to write");
   cmd->add_option("--size", flags->size, "grid size in voxels: X Y Z")->expected(3);
   cmd->add_option("--spacing", flags->spacing, "voxel spacing in mm: X Y Z")->expected(3);
   cmd->add_option("--seed", flags->options.seed, "random seed")->capture_default_str();
-  cmd->add_option("--noise", flags->options.noiseHu, "noise standard deviation (HU)")->capture_default_str();
+  cmd->add_option("--noise", flags->options.noiseHu, "noise standard deviation (HU)")
+      ->capture_default_str();
   cmd->callback([flags] {
     PhantomOptions o = flags->options;
     o.kind = parsePhantomKind(flags->kind);
     o.threads = 0;
     if (!flags->size.empty()) o.size = {flags->size[0], flags->size[1], flags->size[2]};
-    if (!flags->spacing.empty()) o.spacingMm = Vec3(flags->spacing[0], flags->spacing[1], flags->spacing[2]);
+    if (!flags->spacing.empty())
+      o.spacingMm = Vec3(flags->spacing[0], flags->spacing[1], flags->spacing[2]);
     const Phantom phantom = makePhantom(o);
     writeImage(*toItkImage(phantom.ct), flags->out);
     if (!flags->labelsOut.empty()) writeImage(*toItkImage(phantom.truth), flags->labelsOut);
@@ -155,24 +169,31 @@ void addSegmentCommand(CLI::App& app) {
   cmd->add_option("INPUT", flags->input, "DICOM folder, volume file or phantom:KIND")->required();
   cmd->add_option("--series", flags->series, "DICOM series UID");
   cmd->add_option("--out", flags->out, "label map to write (.nii.gz, .nrrd, .mha)");
-  cmd->add_option("--truth", flags->truth, "ground-truth label map: report the Dice overlap per label");
+  cmd->add_option("--truth", flags->truth,
+                  "ground-truth label map: report the Dice overlap per label");
   cmd->add_option("--report", flags->report, "JSON report to write");
   flags->params.add(*cmd, {Stage::Segmentation});
   cmd->callback([flags] {
     const PipelineOptions options = flags->params.options();
     Labelled l = labelStudy(flags->input, "", flags->series, options.segmentation);
     printFragments(l.fragments);
-    json report = {{"source", flags->input}, {"threshold_hu", options.segmentation.thresholdHu},
+    json report = {{"source", flags->input},
+                   {"threshold_hu", options.segmentation.thresholdHu},
                    {"separation_mm", options.segmentation.separationMm}};
-    for (const auto& f : l.fragments) report["fragments"].push_back({{"label", f.label}, {"voxels", f.voxels}, {"volume_mm3", f.volumeMm3}});
+    for (const auto& f : l.fragments)
+      report["fragments"].push_back(
+          {{"label", f.label}, {"voxels", f.voxels}, {"volume_mm3", f.volumeMm3}});
     LabelImage::Pointer truth = l.source.truth;
     if (!flags->truth.empty()) truth = loadLabelMap(flags->truth, l.source.study.ct.GetPointer());
     if (truth) {
       std::printf("\n%6s %8s %14s %8s\n", "truth", "matched", "volume (cm³)", "Dice");
       for (const DiceMatch& m : compareWithTruth(*l.labels, *truth)) {
-        std::printf("%6d %8d %14.2f %8.4f\n", m.truthLabel, m.matchedLabel, m.truthMm3 / 1000, m.dice);
-        report["dice"].push_back({{"truth_label", m.truthLabel}, {"matched_label", m.matchedLabel},
-                                  {"truth_volume_mm3", m.truthMm3}, {"dice", m.dice}});
+        std::printf("%6d %8d %14.2f %8.4f\n", m.truthLabel, m.matchedLabel, m.truthMm3 / 1000,
+                    m.dice);
+        report["dice"].push_back({{"truth_label", m.truthLabel},
+                                  {"matched_label", m.matchedLabel},
+                                  {"truth_volume_mm3", m.truthMm3},
+                                  {"dice", m.dice}});
       }
     }
     std::vector<fs::path> inputs = {flags->input};
@@ -186,7 +207,8 @@ void addSegmentCommand(CLI::App& app) {
 }
 
 void addContoursCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("contours", "Extract each fragment's outer contours, slice by slice");
+  auto* cmd =
+      app.add_subcommand("contours", "Extract each fragment's outer contours, slice by slice");
   struct Flags {
     std::string input, series, labels, out;
     ParameterFlags params;
@@ -195,7 +217,8 @@ void addContoursCommand(CLI::App& app) {
   auto flags = std::make_shared<Flags>();
   cmd->add_option("INPUT", flags->input, "DICOM folder, volume file or phantom:KIND")->required();
   cmd->add_option("--series", flags->series, "DICOM series UID");
-  cmd->add_option("--labels", flags->labels, "label map to use instead of segmenting (one label per fragment)");
+  cmd->add_option("--labels", flags->labels,
+                  "label map to use instead of segmenting (one label per fragment)");
   cmd->add_option("--out", flags->out, "contours JSON to write")->required();
   cmd->add_option("--label", flags->labelsWanted, "only these labels (repeatable)");
   flags->params.add(*cmd, {Stage::Segmentation, Stage::Contours});
@@ -207,11 +230,18 @@ void addContoursCommand(CLI::App& app) {
     refuseProtectedTarget(flags->out, inputs);
     Labelled l = labelStudy(flags->input, flags->labels, flags->series, options.segmentation);
     const std::vector<FragmentContours> all = extractContours(*l.labels, options.contours);
-    json j = {{"source", flags->input}, {"frame", "LPS"}, {"unit", "mm"}, {"grid", gridJson(*l.source.study.ct)}};
+    json j = {{"source", flags->input},
+              {"frame", "LPS"},
+              {"unit", "mm"},
+              {"grid", gridJson(*l.source.study.ct)}};
     j["fragments"] = json::array();
-    std::printf("%6s %6s %10s %8s %10s %8s\n", "label", "piece", "voxels", "slices", "points", "inner");
+    std::printf("%6s %6s %10s %8s %10s %8s\n", "label", "piece", "voxels", "slices", "points",
+                "inner");
     for (const FragmentContours& f : all) {
-      json fj = {{"label", f.label}, {"piece", f.piece}, {"voxels", f.voxels}, {"removed_inner", f.inner.size()}};
+      json fj = {{"label", f.label},
+                 {"piece", f.piece},
+                 {"voxels", f.voxels},
+                 {"removed_inner", f.inner.size()}};
       fj["contours"] = json::array();
       std::set<int> slices;
       for (const Contour& c : f.contours) {
@@ -222,8 +252,8 @@ void addContoursCommand(CLI::App& app) {
       }
       fj["slices"] = slices.size();
       fj["points"] = f.pointCount();
-      std::printf("%6d %6d %10lld %8zu %10zu %8zu\n", f.label, f.piece, static_cast<long long>(f.voxels), slices.size(),
-                  f.pointCount(), f.inner.size());
+      std::printf("%6d %6d %10lld %8zu %10zu %8zu\n", f.label, f.piece,
+                  static_cast<long long>(f.voxels), slices.size(), f.pointCount(), f.inner.size());
       j["fragments"].push_back(std::move(fj));
     }
     writeJson(flags->out, j, inputs);

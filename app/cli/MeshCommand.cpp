@@ -2,12 +2,12 @@
 // exported, with a JSON report whose keys are stable (later tools read them).
 #include "Commands.h"
 #include "ParameterFlags.h"
-#include "core/pipeline/StudySource.h"
 #include "core/compare/MarchingCubes.h"
 #include "core/geometry/AtomicFile.h"
 #include "core/geometry/Error.h"
 #include "core/mesh/Export.h"
 #include "core/pipeline/Pipeline.h"
+#include "core/pipeline/StudySource.h"
 
 #include <nlohmann/json.hpp>
 
@@ -30,7 +30,8 @@ struct MeshFlags {
 json sewingJson(const SewingResult& s) {
   json kinds = json::object();
   for (std::size_t k = 0; k < kSewKindCount; ++k)
-    kinds[toString(static_cast<SewKind>(k))] = {{"steps", s.counts.stepsByKind[k]}, {"triangles", s.counts.trianglesByKind[k]}};
+    kinds[toString(static_cast<SewKind>(k))] = {{"steps", s.counts.stepsByKind[k]},
+                                                {"triangles", s.counts.trianglesByKind[k]}};
   return {{"steps", s.steps.size()},
           {"by_kind", kinds},
           {"fallback_loops", s.counts.fallbackLoops},
@@ -41,11 +42,16 @@ json sewingJson(const SewingResult& s) {
 
 json patchJson(const FragmentMesher& m) {
   const PatchStats& p = m.patchStats();
-  return {{"clusters", m.clusters().size()},     {"slice_pairs", p.slicePairs},
-          {"one_to_one", p.oneToOne},            {"one_to_two", p.oneToTwo},
-          {"two_to_two", p.twoToTwo},            {"n_to_m", p.nToM},
-          {"branch_ends", p.branchEnds},         {"isolated_runs_absorbed", m.absorbedRuns()},
-          {"uncovered_points", p.uncoveredPoints}, {"non_manifold_edges", p.nonManifoldEdges},
+  return {{"clusters", m.clusters().size()},
+          {"slice_pairs", p.slicePairs},
+          {"one_to_one", p.oneToOne},
+          {"one_to_two", p.oneToTwo},
+          {"two_to_two", p.twoToTwo},
+          {"n_to_m", p.nToM},
+          {"branch_ends", p.branchEnds},
+          {"isolated_runs_absorbed", m.absorbedRuns()},
+          {"uncovered_points", p.uncoveredPoints},
+          {"non_manifold_edges", p.nonManifoldEdges},
           {"triangles", p.triangles}};
 }
 
@@ -53,14 +59,16 @@ void runMesh(const MeshFlags& flags) {
   const auto start = std::chrono::steady_clock::now();
   PipelineOptions options = flags.params.options();
   const auto format = formatFromExtension("x." + flags.format);
-  if (!format) throw InputError("--format must be stl, ply, obj or vtp, not '" + flags.format + "'");
+  if (!format)
+    throw InputError("--format must be stl, ply, obj or vtp, not '" + flags.format + "'");
   if (flags.frame != "lps" && flags.frame != "ras") throw InputError("--frame must be lps or ras");
   std::vector<fs::path> inputs = {flags.input};
   if (!flags.labels.empty()) inputs.emplace_back(flags.labels);
   std::error_code ec;
   fs::create_directories(flags.out, ec);
   if (ec || !fs::is_directory(flags.out))
-    throw IoError("cannot create the output folder '" + flags.out + "': " + (ec ? ec.message() : "a file is in the way"));
+    throw IoError("cannot create the output folder '" + flags.out +
+                  "': " + (ec ? ec.message() : "a file is in the way"));
 
   LoadOptions load;
   if (!flags.series.empty()) load.seriesUid = flags.series;
@@ -71,24 +79,30 @@ void runMesh(const MeshFlags& flags) {
   pipeline.setStudy(source.study, given);
   pipeline.setOptions(options);
   pipeline.run([&](const ProgressReport& r) {
-    if (!flags.quiet && r.stage != Stage::Sewing) std::fprintf(stderr, "fragmesh-cli: %s...\n", toString(r.stage));
+    if (!flags.quiet && r.stage != Stage::Sewing)
+      std::fprintf(stderr, "fragmesh-cli: %s...\n", toString(r.stage));
   });
 
-  json report = {{"source", flags.input}, {"frame", flags.frame == "ras" ? "RAS" : "LPS"}, {"unit", "mm"},
+  json report = {{"source", flags.input},
+                 {"frame", flags.frame == "ras" ? "RAS" : "LPS"},
+                 {"unit", "mm"},
                  {"segmentation_seconds", pipeline.seconds(Stage::Segmentation)},
                  {"labels_given", pipeline.labelsGiven()}};
   for (const Parameter& p : parameters()) report["options"][std::string(p.key)] = p.get(options);
   json pieces = json::array();
-  json totals = {{"pieces", 0}, {"valid", 0}, {"contour_points", 0}, {"vertices", 0}, {"triangles", 0}, {"seconds", 0.0}};
+  json totals = {{"pieces", 0},   {"valid", 0},     {"contour_points", 0},
+                 {"vertices", 0}, {"triangles", 0}, {"seconds", 0.0}};
   if (flags.compareMc) totals["mc_triangles"] = 0, totals["mc_seconds"] = 0.0;
   bool allValid = true;
-  std::printf("%5s %5s %9s %8s %8s %9s %6s %8s %5s %10s%s\n", "label", "piece", "voxels", "points", "verts",
-              "triangles", "closed", "manifold", "self", "volume cm3", flags.compareMc ? "   MC tris  MC cm3  Hausdorff" : "");
+  std::printf("%5s %5s %9s %8s %8s %9s %6s %8s %5s %10s%s\n", "label", "piece", "voxels", "points",
+              "verts", "triangles", "closed", "manifold", "self", "volume cm3",
+              flags.compareMc ? "   MC tris  MC cm3  Hausdorff" : "");
   for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
     const FragmentMesher& m = *pipeline.pieces()[i];
     const MeshReport& r = m.report();
     double seconds = pipeline.contourSeconds(i);
-    for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing}) seconds += m.seconds()[index(s)];
+    for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing})
+      seconds += m.seconds()[index(s)];
     json pj = {{"label", m.contours().label},
                {"piece", m.contours().piece},
                {"voxels", m.contours().voxels},
@@ -113,7 +127,8 @@ void runMesh(const MeshFlags& flags) {
     // Only a mesh that passes every check is exported: a broken surface must not reach a planner.
     if (r.valid()) {
       char name[64];
-      std::snprintf(name, sizeof name, "fragment-%03d-%d.%s", m.contours().label, m.contours().piece, flags.format.c_str());
+      std::snprintf(name, sizeof name, "fragment-%03d-%d.%s", m.contours().label,
+                    m.contours().piece, flags.format.c_str());
       const fs::path file = fs::path(flags.out) / name;
       ExportOptions eo;
       eo.format = format;
@@ -124,14 +139,15 @@ void runMesh(const MeshFlags& flags) {
       totals["valid"] = totals["valid"].get<int>() + 1;
     } else {
       pj["mesh_file"] = nullptr;
-      pj["error"] = "the mesh failed validation (see closed/manifold/self_intersections); not exported";
+      pj["error"] =
+          "the mesh failed validation (see closed/manifold/self_intersections); not exported";
       allValid = false;
     }
     char mcText[64] = "";
     if (flags.compareMc) {
       std::vector<Vec3> positions = positionsOf(m.cloud());
-      const McComparison mc = compareWithMarchingCubes(pipeline.mask(i), m.cloud().frame,
-                                                       SurfaceView{positions, m.sewing().soup.triangles});
+      const McComparison mc = compareWithMarchingCubes(
+          pipeline.mask(i), m.cloud().frame, SurfaceView{positions, m.sewing().soup.triangles});
       pj["mc"] = {{"triangles", mc.triangles},
                   {"vertices", mc.vertices},
                   {"seconds", mc.seconds},
@@ -140,11 +156,13 @@ void runMesh(const MeshFlags& flags) {
                   {"mean_distance_mm", mc.distance.meanMm}};
       totals["mc_triangles"] = totals["mc_triangles"].get<std::size_t>() + mc.triangles;
       totals["mc_seconds"] = totals["mc_seconds"].get<double>() + mc.seconds;
-      std::snprintf(mcText, sizeof mcText, " %9zu %7.2f %9.3f", mc.triangles, mc.volumeMm3 / 1000, mc.distance.hausdorffMm);
+      std::snprintf(mcText, sizeof mcText, " %9zu %7.2f %9.3f", mc.triangles, mc.volumeMm3 / 1000,
+                    mc.distance.hausdorffMm);
     }
-    std::printf("%5d %5d %9lld %8zu %8zu %9zu %6s %8s %5zu %10.2f%s\n", m.contours().label, m.contours().piece,
-                static_cast<long long>(m.contours().voxels), m.cloud().size(), r.vertices, r.triangles,
-                r.closed ? "yes" : "NO", r.manifold ? "yes" : "NO", r.selfIntersections, r.volumeMm3 / 1000, mcText);
+    std::printf("%5d %5d %9lld %8zu %8zu %9zu %6s %8s %5zu %10.2f%s\n", m.contours().label,
+                m.contours().piece, static_cast<long long>(m.contours().voxels), m.cloud().size(),
+                r.vertices, r.triangles, r.closed ? "yes" : "NO", r.manifold ? "yes" : "NO",
+                r.selfIntersections, r.volumeMm3 / 1000, mcText);
     totals["pieces"] = totals["pieces"].get<int>() + 1;
     totals["contour_points"] = totals["contour_points"].get<std::size_t>() + m.cloud().size();
     totals["vertices"] = totals["vertices"].get<std::size_t>() + r.vertices;
@@ -155,14 +173,17 @@ void runMesh(const MeshFlags& flags) {
   json problems = json::array();
   for (const PieceProblem& p : pipeline.problems()) {
     problems.push_back({{"label", p.label}, {"piece", p.piece}, {"message", p.message}});
-    std::fprintf(stderr, "fragmesh-cli: label %d piece %d not meshed: %s\n", p.label, p.piece, p.message.c_str());
+    std::fprintf(stderr, "fragmesh-cli: label %d piece %d not meshed: %s\n", p.label, p.piece,
+                 p.message.c_str());
   }
   report["pieces"] = std::move(pieces);
   report["skipped"] = std::move(problems);
   report["totals"] = totals;
-  report["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report["wall_seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!flags.report.empty())
-    writeFileAtomically(flags.report, [&](std::ostream& out) { out << report.dump(1) << "\n"; }, inputs);
+    writeFileAtomically(
+        flags.report, [&](std::ostream& out) { out << report.dump(1) << "\n"; }, inputs);
   if (!allValid)
     throw PartialResult("some pieces failed validation and were not exported (see the report)");
 }
@@ -170,17 +191,23 @@ void runMesh(const MeshFlags& flags) {
 }  // namespace
 
 void addMeshCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("mesh", "Build one closed mesh per fragment piece, export it, report on it");
+  auto* cmd = app.add_subcommand(
+      "mesh", "Build one closed mesh per fragment piece, export it, report on it");
   auto flags = std::make_shared<MeshFlags>();
-  cmd->add_option("INPUT", flags->input, "DICOM folder, volume file (.nii, .nii.gz, .nrrd, .mha) or phantom:KIND")->required();
+  cmd->add_option("INPUT", flags->input,
+                  "DICOM folder, volume file (.nii, .nii.gz, .nrrd, .mha) or phantom:KIND")
+      ->required();
   cmd->add_option("--series", flags->series, "DICOM series UID (default: the largest series)");
-  cmd->add_option("--labels", flags->labels, "label map to use instead of segmenting (one label per fragment)");
+  cmd->add_option("--labels", flags->labels,
+                  "label map to use instead of segmenting (one label per fragment)");
   cmd->add_option("--out", flags->out, "folder for the meshes")->required();
   cmd->add_option("--format", flags->format, "stl, ply, obj or vtp")->capture_default_str();
-  cmd->add_option("--frame", flags->frame, "coordinate frame of the exported meshes: lps (ITK, DICOM) or ras (3D Slicer)")
+  cmd->add_option("--frame", flags->frame,
+                  "coordinate frame of the exported meshes: lps (ITK, DICOM) or ras (3D Slicer)")
       ->capture_default_str();
   cmd->add_option("--report", flags->report, "JSON report to write");
-  cmd->add_flag("--compare-mc", flags->compareMc, "compare each piece with VTK's discrete flying edges on its mask");
+  cmd->add_flag("--compare-mc", flags->compareMc,
+                "compare each piece with VTK's discrete flying edges on its mask");
   cmd->add_flag("--quiet", flags->quiet, "no progress messages");
   flags->params.add(*cmd);
   cmd->callback([flags] { runMesh(*flags); });

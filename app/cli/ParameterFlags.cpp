@@ -23,8 +23,11 @@ void ParameterFlags::add(CLI::App& cmd, std::initializer_list<Stage> stages) {
     const std::string key(p.key);
     auto given = given_;
     cmd.add_option_function<std::string>(
-        "--" + std::string(p.flag), [given, key](const std::string& v) { (*given)[key] = v; }, help.str())
-        ->type_name(p.kind == ParameterKind::Flag ? "BOOL" : (p.kind == ParameterKind::Integer ? "INT" : "NUMBER"));
+           "--" + std::string(p.flag), [given, key](const std::string& v) { (*given)[key] = v; },
+           help.str())
+        ->type_name(p.kind == ParameterKind::Flag
+                        ? "BOOL"
+                        : (p.kind == ParameterKind::Integer ? "INT" : "NUMBER"));
   }
 }
 
@@ -34,9 +37,12 @@ PipelineOptions ParameterFlags::options() const {
     const Parameter& p = *findParameter(key);
     double value = 0;
     if (p.kind == ParameterKind::Flag) {
-      if (text == "true" || text == "1" || text == "on" || text == "yes") value = 1;
-      else if (text == "false" || text == "0" || text == "off" || text == "no") value = 0;
-      else throw InputError("--" + std::string(p.flag) + " takes true or false, not '" + text + "'");
+      if (text == "true" || text == "1" || text == "on" || text == "yes")
+        value = 1;
+      else if (text == "false" || text == "0" || text == "off" || text == "no")
+        value = 0;
+      else
+        throw InputError("--" + std::string(p.flag) + " takes true or false, not '" + text + "'");
     } else {
       std::size_t used = 0;
       try {
@@ -44,7 +50,8 @@ PipelineOptions ParameterFlags::options() const {
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used != text.size()) throw InputError("--" + std::string(p.flag) + " takes a number, not '" + text + "'");
+      if (used != text.size())
+        throw InputError("--" + std::string(p.flag) + " takes a number, not '" + text + "'");
     }
     setParameter(options, p, value);
   }

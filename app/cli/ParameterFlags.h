@@ -20,7 +20,8 @@ class ParameterFlags {
   PipelineOptions options() const;
 
  private:
-  std::shared_ptr<std::map<std::string, std::string>> given_ = std::make_shared<std::map<std::string, std::string>>();
+  std::shared_ptr<std::map<std::string, std::string>> given_ =
+      std::make_shared<std::map<std::string, std::string>>();
 };
 
 }  // namespace fm::cli

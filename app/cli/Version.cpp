@@ -19,7 +19,9 @@
 
 namespace fm {
 
-std::string_view gitCommit() { return FRAGMESH_GIT_COMMIT; }
+std::string_view gitCommit() {
+  return FRAGMESH_GIT_COMMIT;
+}
 
 std::string versionText(std::string_view program) {
   std::ostringstream out;

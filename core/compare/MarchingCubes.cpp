@@ -6,10 +6,10 @@
 #include <vtkDiscreteFlyingEdges3D.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkPointData.h>
 
 #include <chrono>
 #include <cmath>
@@ -28,7 +28,8 @@ McSurface marchingCubes(const PieceMask& piece, const GridFrame& frame) {
   auto* dst = static_cast<unsigned char*>(image->GetScalarPointer());
   const std::size_t plane = size[0] * size[1];
   std::fill(dst, dst + plane * (size[2] + 2), 0);
-  std::copy(piece.mask->GetBufferPointer(), piece.mask->GetBufferPointer() + plane * size[2], dst + plane);
+  std::copy(piece.mask->GetBufferPointer(), piece.mask->GetBufferPointer() + plane * size[2],
+            dst + plane);
 
   vtkNew<vtkDiscreteFlyingEdges3D> mc;
   mc->SetInputData(image);
@@ -46,14 +47,16 @@ McSurface marchingCubes(const PieceMask& piece, const GridFrame& frame) {
   for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
     double p[3];
     poly->GetPoint(i, p);
-    out.positions.push_back(frame.toPhysical(p[0] + double(piece.offset[0]), p[1] + double(piece.offset[1]),
+    out.positions.push_back(frame.toPhysical(p[0] + double(piece.offset[0]),
+                                             p[1] + double(piece.offset[1]),
                                              p[2] + double(piece.offset[2])));
   }
   vtkCellArray* polys = poly->GetPolys();
   vtkNew<vtkIdList> cell;
   for (polys->InitTraversal(); polys->GetNextCell(cell);) {
     if (cell->GetNumberOfIds() != 3) continue;
-    out.triangles.push_back({PointId(cell->GetId(0)), PointId(cell->GetId(1)), PointId(cell->GetId(2))});
+    out.triangles.push_back(
+        {PointId(cell->GetId(0)), PointId(cell->GetId(1)), PointId(cell->GetId(2))});
   }
   // Orientation: flying edges' winding depends on the gradient convention; make it outward.
   if (signedVolume(out.positions, out.triangles) < 0)
@@ -61,8 +64,8 @@ McSurface marchingCubes(const PieceMask& piece, const GridFrame& frame) {
   return out;
 }
 
-McComparison compareWithMarchingCubes(const PieceMask& piece, const GridFrame& frame, const SurfaceView& ours,
-                                      const DistanceOptions& options) {
+McComparison compareWithMarchingCubes(const PieceMask& piece, const GridFrame& frame,
+                                      const SurfaceView& ours, const DistanceOptions& options) {
   const McSurface mc = marchingCubes(piece, frame);
   McComparison c;
   c.triangles = mc.triangles.size();

@@ -11,7 +11,7 @@ namespace fm {
 struct McSurface {
   std::vector<Vec3> positions;  ///< mm, LPS
   std::vector<Triangle> triangles;
-  double seconds = 0;           ///< the VTK filter's own run (the mask copy excluded)
+  double seconds = 0;  ///< the VTK filter's own run (the mask copy excluded)
 };
 
 /// Discrete flying edges at the piece's boundary (label 1 of its 0/1 mask), in mm.
@@ -21,8 +21,8 @@ struct McComparison {
   std::size_t triangles = 0;
   std::size_t vertices = 0;
   double seconds = 0;
-  double volumeMm3 = 0;        ///< enclosed by the MC surface (outward normals, positive)
-  DistanceReport distance;     ///< ours (A) against MC (B), mm
+  double volumeMm3 = 0;     ///< enclosed by the MC surface (outward normals, positive)
+  DistanceReport distance;  ///< ours (A) against MC (B), mm
 };
 
 /// Runs MC on @p piece and measures our surface against it.

@@ -15,8 +15,8 @@ using Vec3 = Eigen::Vector3d;
 /// Maps the volume's continuous grid index (i, j, k) to physical mm (LPS):
 /// p = origin + direction * diag(spacing) * (i, j, k).
 struct GridFrame {
-  Vec3 origin = Vec3::Zero();          ///< mm, physical position of voxel (0, 0, 0)
-  Vec3 spacing = Vec3::Ones();         ///< mm per index step along i, j, k
+  Vec3 origin = Vec3::Zero();   ///< mm, physical position of voxel (0, 0, 0)
+  Vec3 spacing = Vec3::Ones();  ///< mm per index step along i, j, k
   Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();  ///< columns: i, j, k axes in LPS
 
   Vec3 toPhysical(double i, double j, double k) const {
@@ -30,18 +30,18 @@ struct GridFrame {
 /// Outer contours run counter-clockwise in the slice's (i, j) index frame: the fragment lies on
 /// their left.
 struct Contour {
-  int slice = 0;                ///< slice index k in the volume grid
-  std::vector<Vec3> points;     ///< mm, LPS
-  std::vector<Vec2> grid;       ///< continuous (i, j) index of each point; exact marching-squares
-                                ///< positions (one coordinate integral, the other at .5)
+  int slice = 0;             ///< slice index k in the volume grid
+  std::vector<Vec3> points;  ///< mm, LPS
+  std::vector<Vec2> grid;    ///< continuous (i, j) index of each point; exact marching-squares
+                             ///< positions (one coordinate integral, the other at .5)
 };
 
 /// The outer contours of one fragment piece (a connected component of one label).
 struct FragmentContours {
-  int label = 0;                  ///< the fragment's label in the label map
-  int piece = 0;                  ///< 0 for the largest connected component of the label, then 1, ...
-  std::int64_t voxels = 0;        ///< voxels of the piece
-  GridFrame frame;                ///< the volume's grid, to map contours between index and mm
+  int label = 0;            ///< the fragment's label in the label map
+  int piece = 0;            ///< 0 for the largest connected component of the label, then 1, ...
+  std::int64_t voxels = 0;  ///< voxels of the piece
+  GridFrame frame;          ///< the volume's grid, to map contours between index and mm
   std::vector<Contour> contours;  ///< outer contours, sorted by slice
   std::vector<Contour> inner;     ///< contours removed as inner (kept for display only)
 

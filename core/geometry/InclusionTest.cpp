@@ -10,11 +10,14 @@ double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
 
-int sign(double v) { return (v > 0) - (v < 0); }
+int sign(double v) {
+  return (v > 0) - (v < 0);
+}
 
 bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p) {
-  return orient(a, b, p) == 0 && std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
+  return orient(a, b, p) == 0 && std::min(a.x(), b.x()) <= p.x() &&
+         p.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= p.y() &&
+         p.y() <= std::max(a.y(), b.y());
 }
 
 }  // namespace
@@ -37,7 +40,8 @@ Inclusion feitoTorresInclusion(std::span<const Vec2> polygon, const Vec2& p) {
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
-  if (p.x() < lo.x() || p.y() < lo.y() || p.x() > hi.x() || p.y() > hi.y()) return Inclusion::Outside;
+  if (p.x() < lo.x() || p.y() < lo.y() || p.x() > hi.x() || p.y() > hi.y())
+    return Inclusion::Outside;
 
   // The origin of the covering triangles sits outside the bounding box, so it is never p.
   const Vec2 origin = lo - Vec2(1, 1);

@@ -13,9 +13,9 @@ namespace fm {
 using PointId = std::uint32_t;
 
 struct ContourPoint {
-  Vec3 position;          ///< mm, LPS
-  Vec2 grid;              ///< continuous (i, j) index in the slice (exact marching-squares position)
-  int slice = 0;          ///< slice index k
+  Vec3 position;  ///< mm, LPS
+  Vec2 grid;      ///< continuous (i, j) index in the slice (exact marching-squares position)
+  int slice = 0;  ///< slice index k
   std::uint32_t contour;  ///< index of its contour in PointCloud::contourStart
   PointId prev, next;     ///< neighbours along the closed contour loop (counter-clockwise order)
 };

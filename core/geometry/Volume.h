@@ -29,7 +29,7 @@ struct VoxelGrid {
   }
 };
 
-using HuGrid = VoxelGrid<float>;            ///< CT values in Hounsfield units
+using HuGrid = VoxelGrid<float>;             ///< CT values in Hounsfield units
 using LabelGrid = VoxelGrid<std::uint16_t>;  ///< 0 = background, otherwise a fragment label
 
 }  // namespace fm

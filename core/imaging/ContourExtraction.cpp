@@ -52,7 +52,8 @@ LabelCrop cropValue(const LabelImage& source, std::uint16_t value, const Box& bo
     for (long j = box.lo[1]; j <= box.hi[1]; ++j)
       for (long i = box.lo[0]; i <= box.hi[0]; ++i)
         if (src[(k * full[1] + j) * full[0] + i] == value)
-          dst[((k - crop.offset[2]) * size[1] + (j - crop.offset[1])) * size[0] + (i - crop.offset[0])] = 1;
+          dst[((k - crop.offset[2]) * size[1] + (j - crop.offset[1])) * size[0] +
+              (i - crop.offset[0])] = 1;
   return crop;
 }
 
@@ -85,7 +86,8 @@ std::vector<std::vector<Vec2>> marchingSquares(const Slice& slice) {
 std::vector<Contour> keepOuterContours(std::vector<Contour> slice, std::vector<Contour>* inner) {
   // Larger loops first: a loop can only lie inside a larger one.
   std::vector<std::pair<double, std::size_t>> order;
-  for (std::size_t c = 0; c < slice.size(); ++c) order.emplace_back(-std::abs(signedArea(slice[c].grid)), c);
+  for (std::size_t c = 0; c < slice.size(); ++c)
+    order.emplace_back(-std::abs(signedArea(slice[c].grid)), c);
   std::sort(order.begin(), order.end());
   std::vector<Contour> kept;
   for (const auto& [negArea, c] : order) {
@@ -153,7 +155,8 @@ std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOption
   return result;
 }
 
-FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame, const ContourOptions& options) {
+FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame,
+                                 const ContourOptions& options) {
   FragmentContours fragment;
   fragment.label = piece.label;
   fragment.piece = piece.piece;
@@ -184,16 +187,19 @@ FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame,
       contours.push_back(std::move(c));
     }
     for (Contour& c : keepOuterContours(std::move(contours), &fragment.inner))
-      fragment.contours.push_back(options.simplifyToleranceMm > 0 ? simplifyContour(c, options.simplifyToleranceMm)
-                                                                  : std::move(c));
+      fragment.contours.push_back(options.simplifyToleranceMm > 0
+                                      ? simplifyContour(c, options.simplifyToleranceMm)
+                                      : std::move(c));
   }
   return fragment;
 }
 
-std::vector<FragmentContours> extractContours(const LabelImage& labels, const ContourOptions& options) {
+std::vector<FragmentContours> extractContours(const LabelImage& labels,
+                                              const ContourOptions& options) {
   const GridFrame frame = gridFrameOf(labels);
   std::vector<FragmentContours> result;
-  for (const PieceMask& piece : labelPieces(labels, options)) result.push_back(contoursOfPiece(piece, frame, options));
+  for (const PieceMask& piece : labelPieces(labels, options))
+    result.push_back(contoursOfPiece(piece, frame, options));
   return result;
 }
 

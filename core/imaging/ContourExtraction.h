@@ -29,7 +29,7 @@ struct PieceMask {
   int label = 0;
   int piece = 0;
   std::int64_t voxels = 0;
-  MaskImage::Pointer mask;      ///< index (0, 0, 0) is the label map's voxel `offset`
+  MaskImage::Pointer mask;       ///< index (0, 0, 0) is the label map's voxel `offset`
   std::array<long, 3> offset{};  ///< label-map index of the mask's voxel (0, 0, 0)
 };
 
@@ -38,13 +38,15 @@ struct PieceMask {
 std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOptions& options);
 
 /// The outer contours of one piece (see extractContours) in the label map's frame @p frame.
-FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame, const ContourOptions& options);
+FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame,
+                                 const ContourOptions& options);
 
 /// Extracts, for each label and each of its connected pieces (26-connected), the outer contours
 /// of every slice (k = constant) through the ITK marching-squares filter at level 0.5. Contours
 /// are closed, counter-clockwise in (i, j), and nested ones are removed by the Feito–Torres
 /// inclusion test (kept in FragmentContours::inner for display). Ordered by label, then piece.
-std::vector<FragmentContours> extractContours(const LabelImage& labels, const ContourOptions& options);
+std::vector<FragmentContours> extractContours(const LabelImage& labels,
+                                              const ContourOptions& options);
 
 /// Keeps the contours of one slice that lie inside no other contour of it; the others are
 /// returned in @p inner. Contours must not cross (true of marching squares).

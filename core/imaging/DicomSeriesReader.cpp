@@ -72,8 +72,9 @@ std::vector<DicomSeries> listDicomSeries(const fs::path& folder) {
   if (all.empty())
     throw InputError("folder '" + folder.string() +
                      "' holds no readable DICOM image; give the folder of one CT series");
-  std::stable_sort(all.begin(), all.end(),
-                   [](const DicomSeries& a, const DicomSeries& b) { return a.files.size() > b.files.size(); });
+  std::stable_sort(all.begin(), all.end(), [](const DicomSeries& a, const DicomSeries& b) {
+    return a.files.size() > b.files.size();
+  });
   return all;
 }
 
@@ -81,11 +82,13 @@ SliceLayout analyseSliceLayout(const std::vector<Vec3>& positions, const Vec3& n
   SliceLayout layout;
   if (positions.size() < 2) return layout;
   std::vector<double> gaps;
-  for (std::size_t i = 1; i < positions.size(); ++i) gaps.push_back((positions[i] - positions[i - 1]).dot(normal));
+  for (std::size_t i = 1; i < positions.size(); ++i)
+    gaps.push_back((positions[i] - positions[i - 1]).dot(normal));
   std::vector<double> sorted = gaps;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   layout.medianGapMm = sorted[sorted.size() / 2];
-  for (double g : gaps) layout.maxDeviationMm = std::max(layout.maxDeviationMm, std::abs(g - layout.medianGapMm));
+  for (double g : gaps)
+    layout.maxDeviationMm = std::max(layout.maxDeviationMm, std::abs(g - layout.medianGapMm));
   layout.uneven = layout.maxDeviationMm > std::max(0.01, 0.01 * std::abs(layout.medianGapMm));
   const Vec3 axis = positions.back() - positions.front();
   const double along = std::abs(axis.dot(normal));
@@ -122,7 +125,8 @@ HuImage::Pointer resampleEvenly(const HuImage& in, const std::vector<double>& de
     const double w = std::clamp((t - depth[below]) / (depth[below + 1] - depth[below]), 0.0, 1.0);
     const float* a = src + below * plane;
     const float* b = src + (below + 1) * plane;
-    for (std::size_t i = 0; i < plane; ++i) dst[k * plane + i] = static_cast<float>((1 - w) * a[i] + w * b[i]);
+    for (std::size_t i = 0; i < plane; ++i)
+      dst[k * plane + i] = static_cast<float>((1 - w) * a[i] + w * b[i]);
   }
   return out;
 }
@@ -146,7 +150,8 @@ Study readDicomStudy(const fs::path& folder, const LoadOptions& options) {
       std::ostringstream msg;
       msg << "folder '" << folder.string() << "' has no series '" << *options.seriesUid
           << "'; it holds:";
-      for (const DicomSeries& s : study.allSeries) msg << "\n  " << s.uid << " (" << s.files.size() << " files)";
+      for (const DicomSeries& s : study.allSeries)
+        msg << "\n  " << s.uid << " (" << s.files.size() << " files)";
       throw InputError(msg.str());
     }
   }
@@ -191,7 +196,8 @@ Study readDicomStudy(const fs::path& folder, const LoadOptions& options) {
       msg.precision(3);
       msg << "DICOM series " << chosen->uid << " was acquired with a gantry tilt of "
           << layout.tiltDegrees << " degrees; its voxels are sheared. Correct the tilt first "
-          << "(e.g. 3D Slicer's DICOM import with 'Acquisition geometry regularization') and load the result";
+          << "(e.g. 3D Slicer's DICOM import with 'Acquisition geometry regularization') and load "
+             "the result";
       throw InputError(msg.str());
     }
     std::vector<double> depth;

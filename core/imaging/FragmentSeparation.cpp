@@ -2,8 +2,8 @@
 
 #include <itkMaskImageFilter.h>
 #include <itkMorphologicalWatershedImageFilter.h>
-#include <itkSignedMaurerDistanceMapImageFilter.h>
 #include <itkScalarConnectedComponentImageFilter.h>
+#include <itkSignedMaurerDistanceMapImageFilter.h>
 
 namespace fm {
 

@@ -29,8 +29,12 @@ typename Image::Pointer convert(const VoxelGrid<T>& grid) {
 
 }  // namespace
 
-HuImage::Pointer toItkImage(const HuGrid& grid) { return convert<HuImage>(grid); }
-LabelImage::Pointer toItkImage(const LabelGrid& grid) { return convert<LabelImage>(grid); }
+HuImage::Pointer toItkImage(const HuGrid& grid) {
+  return convert<HuImage>(grid);
+}
+LabelImage::Pointer toItkImage(const LabelGrid& grid) {
+  return convert<LabelImage>(grid);
+}
 
 LabelGrid toLabelGrid(const LabelImage& image) {
   LabelGrid grid;

@@ -37,7 +37,8 @@ namespace {
 
 std::string lowerExtension(const fs::path& path) {
   std::string name = path.filename().string();
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (name.ends_with(".nii.gz")) return ".nii.gz";
   const auto dot = name.rfind('.');
   return dot == std::string::npos ? std::string() : name.substr(dot);
@@ -50,9 +51,12 @@ void refuseUnknownNrrdSpacing(const fs::path& path) {
   std::string line;
   while (std::getline(in, line) && !line.empty()) {
     std::string lower = line;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-    if ((lower.starts_with("spacings:") || lower.starts_with("space directions:")) && lower.find("nan") != std::string::npos)
-      throw InputError("'" + path.string() + "' has an unknown (NaN) voxel spacing in its header ('" + line +
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
+    if ((lower.starts_with("spacings:") || lower.starts_with("space directions:")) &&
+        lower.find("nan") != std::string::npos)
+      throw InputError("'" + path.string() +
+                       "' has an unknown (NaN) voxel spacing in its header ('" + line +
                        "'); set the real spacing in mm");
   }
 }
@@ -61,12 +65,13 @@ void refuseUnknownNrrdSpacing(const fs::path& path) {
 itk::ImageIOBase::Pointer readHeader(const fs::path& path) {
   registerImageIo();
   const std::string ext = lowerExtension(path);
-  static const std::vector<std::string> known = {".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".dcm"};
+  static const std::vector<std::string> known = {".nii", ".nii.gz", ".nrrd", ".nhdr",
+                                                 ".mha", ".mhd",    ".dcm"};
   if (std::find(known.begin(), known.end(), ext) == known.end())
     throw InputError("'" + path.string() + "' is not a supported volume file (extension '" + ext +
                      "'); give a DICOM folder or a .nii, .nii.gz, .nrrd, .nhdr, .mha or .mhd file");
-  itk::ImageIOBase::Pointer io =
-      itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
+  itk::ImageIOBase::Pointer io = itk::ImageIOFactory::CreateImageIO(
+      path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
   if (!io)
     throw InputError("'" + path.string() + "' could not be read as " + ext +
                      " (the file is corrupt, truncated or not of that format)");
@@ -83,7 +88,8 @@ itk::ImageIOBase::Pointer readHeader(const fs::path& path) {
 void checkGeometry(const itk::ImageIOBase& io, const fs::path& path) {
   const unsigned dims = io.GetNumberOfDimensions();
   if (dims < 3 || (dims >= 3 && io.GetDimensions(2) <= 1))
-    throw InputError("'" + path.string() + "' is a single 2D slice; FragMesh needs a 3D CT volume "
+    throw InputError("'" + path.string() +
+                     "' is a single 2D slice; FragMesh needs a 3D CT volume "
                      "(at least 2 slices)");
   if (dims > 3 && io.GetDimensions(3) > 1)
     throw InputError("'" + path.string() + "' is a " + std::to_string(dims) +
@@ -94,16 +100,19 @@ void checkGeometry(const itk::ImageIOBase& io, const fs::path& path) {
   for (unsigned d = 0; d < 3; ++d) {
     const double s = io.GetSpacing(d);
     if (!std::isfinite(s) || s <= 0)
-      throw InputError("'" + path.string() + "' has an invalid voxel spacing (" + std::to_string(s) +
-                       " mm along axis " + std::to_string(d) + "); fix the header's spacing");
+      throw InputError("'" + path.string() + "' has an invalid voxel spacing (" +
+                       std::to_string(s) + " mm along axis " + std::to_string(d) +
+                       "); fix the header's spacing");
   }
   Eigen::Matrix3d dir;
   for (unsigned c = 0; c < 3; ++c) {
     const std::vector<double> col = io.GetDirection(c);
     for (unsigned r = 0; r < 3; ++r) dir(r, c) = r < col.size() ? col[r] : (r == c);
   }
-  if (!dir.allFinite() || ((dir.transpose() * dir) - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-4)
-    throw InputError("'" + path.string() + "' has a non-orthogonal direction matrix (sheared grid); "
+  if (!dir.allFinite() ||
+      ((dir.transpose() * dir) - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-4)
+    throw InputError("'" + path.string() +
+                     "' has a non-orthogonal direction matrix (sheared grid); "
                      "resample it to an orthogonal grid first");
 }
 
@@ -143,8 +152,8 @@ typename Image::Pointer readVolume(const fs::path& path, const LoadOptions& opti
   try {
     reader->Update();
   } catch (const itk::ExceptionObject& e) {
-    throw InputError("'" + path.string() + "' could not be read (truncated or corrupt?): " +
-                     e.GetDescription());
+    throw InputError("'" + path.string() +
+                     "' could not be read (truncated or corrupt?): " + e.GetDescription());
   }
   typename Image::Pointer image = reader->GetOutput();
   image->DisconnectPipeline();
@@ -163,7 +172,8 @@ std::pair<float, float> valueRange(const HuImage& image) {
 Study loadStudy(const fs::path& path, const LoadOptions& options) {
   registerImageIo();
   if (!fs::exists(path))
-    throw InputError("'" + path.string() + "' does not exist; give a DICOM folder or a volume file");
+    throw InputError("'" + path.string() +
+                     "' does not exist; give a DICOM folder or a volume file");
   if (fs::is_directory(path)) return readDicomStudy(path, options);
   if (lowerExtension(path) == ".dcm") return readDicomStudy(path.parent_path(), options);
   Study study;

@@ -14,8 +14,8 @@ namespace fm {
 /// One DICOM series found in a folder.
 struct DicomSeries {
   std::string uid;
-  std::string description;  ///< SeriesDescription (0008,103E), may be empty
-  std::string modality;     ///< (0008,0060)
+  std::string description;         ///< SeriesDescription (0008,103E), may be empty
+  std::string modality;            ///< (0008,0060)
   std::vector<std::string> files;  ///< ordered by slice position along the slice normal
 };
 
@@ -32,13 +32,13 @@ struct LoadOptions {
 
 /// A loaded CT study.
 struct Study {
-  HuImage::Pointer ct;          ///< HU, LPS mm
-  std::filesystem::path source; ///< the file or folder it came from
-  std::string seriesUid;        ///< DICOM only
+  HuImage::Pointer ct;           ///< HU, LPS mm
+  std::filesystem::path source;  ///< the file or folder it came from
+  std::string seriesUid;         ///< DICOM only
   std::string seriesDescription;
   std::vector<DicomSeries> allSeries;  ///< DICOM only: every series of the folder
-  bool resampled = false;       ///< uneven DICOM slice spacing was resampled to an even grid
-  std::string note;             ///< anything the user should know about how it was read
+  bool resampled = false;              ///< uneven DICOM slice spacing was resampled to an even grid
+  std::string note;                    ///< anything the user should know about how it was read
 };
 
 /// Loads a CT study from a DICOM folder or a volume file, in HU.

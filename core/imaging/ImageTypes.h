@@ -9,7 +9,7 @@
 
 namespace fm {
 
-using HuImage = itk::Image<float, 3>;            ///< CT in Hounsfield units
+using HuImage = itk::Image<float, 3>;             ///< CT in Hounsfield units
 using LabelImage = itk::Image<std::uint16_t, 3>;  ///< 0 = background, otherwise a fragment label
 using MaskImage = itk::Image<std::uint8_t, 3>;    ///< 0 / 1
 

@@ -17,13 +17,16 @@ void writeAtomically(const Image& image, const fs::path& path) {
   registerImageIo();
   const std::string name = path.filename().string();
   if (name.ends_with(".mhd"))
-    throw InputError("'" + path.string() + "': write .mha instead of .mhd (one file, written atomically)");
+    throw InputError("'" + path.string() +
+                     "': write .mha instead of .mhd (one file, written atomically)");
   const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
   if (!fs::is_directory(folder))
-    throw IoError("cannot write '" + path.string() + "': folder '" + folder.string() + "' does not exist");
+    throw IoError("cannot write '" + path.string() + "': folder '" + folder.string() +
+                  "' does not exist");
   // The temporary keeps the final extension: ITK picks the format from it.
   const auto dot = name.find('.');
-  const std::string stem = name.substr(0, dot), ext = dot == std::string::npos ? "" : name.substr(dot);
+  const std::string stem = name.substr(0, dot),
+                    ext = dot == std::string::npos ? "" : name.substr(dot);
   std::random_device rd;
   const fs::path tmp = folder / ("." + stem + ".part" + std::to_string(rd() % 1000000) + ext);
   auto writer = itk::ImageFileWriter<Image>::New();
@@ -47,7 +50,11 @@ void writeAtomically(const Image& image, const fs::path& path) {
 
 }  // namespace
 
-void writeImage(const HuImage& image, const fs::path& path) { writeAtomically(image, path); }
-void writeImage(const LabelImage& image, const fs::path& path) { writeAtomically(image, path); }
+void writeImage(const HuImage& image, const fs::path& path) {
+  writeAtomically(image, path);
+}
+void writeImage(const LabelImage& image, const fs::path& path) {
+  writeAtomically(image, path);
+}
 
 }  // namespace fm

@@ -30,14 +30,16 @@ bool boneRegion(const HuImage& ct, float threshold, HuImage::RegionType& region)
       for (long i = 0; i < long(size[0]); ++i, ++v) {
         if (!(*v >= threshold)) continue;
         const long idx[3] = {i, j, k};
-        for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], idx[d]), hi[d] = std::max(hi[d], idx[d]);
+        for (int d = 0; d < 3; ++d)
+          lo[d] = std::min(lo[d], idx[d]), hi[d] = std::max(hi[d], idx[d]);
       }
   if (hi[0] < 0) return false;
   HuImage::IndexType start;
   HuImage::SizeType extent;
   for (int d = 0; d < 3; ++d) {
     start[d] = std::max(0L, lo[d] - 1);
-    extent[d] = static_cast<itk::SizeValueType>(std::min(long(size[d]) - 1, hi[d] + 1) - start[d] + 1);
+    extent[d] =
+        static_cast<itk::SizeValueType>(std::min(long(size[d]) - 1, hi[d] + 1) - start[d] + 1);
   }
   region = HuImage::RegionType(start, extent);
   return true;
@@ -79,9 +81,9 @@ std::vector<FragmentInfo> mergeSmallAndRelabel(LabelImage& labels, std::int64_t 
     const int a = l[idx];
     if (!a || count[a] >= minVoxels) continue;
     const std::size_t i = idx % sx, j = (idx / sx) % size[1], k = idx / sxy;
-    const std::pair<bool, std::size_t> nb[6] = {{i > 0, idx - 1},          {i + 1 < size[0], idx + 1},
-                                                {j > 0, idx - sx},         {j + 1 < size[1], idx + sx},
-                                                {k > 0, idx - sxy},        {k + 1 < size[2], idx + sxy}};
+    const std::pair<bool, std::size_t> nb[6] = {{i > 0, idx - 1},   {i + 1 < size[0], idx + 1},
+                                                {j > 0, idx - sx},  {j + 1 < size[1], idx + sx},
+                                                {k > 0, idx - sxy}, {k + 1 < size[2], idx + sxy}};
     for (const auto& [ok, m] : nb)
       if (ok && l[m] && l[m] != a) ++contact[a][l[m]];
   }
@@ -103,7 +105,8 @@ std::vector<FragmentInfo> mergeSmallAndRelabel(LabelImage& labels, std::int64_t 
   for (const auto& [label, voxels] : merged) order.emplace_back(-voxels, label);
   std::sort(order.begin(), order.end());
   std::map<int, std::uint16_t> renumber;
-  for (std::size_t r = 0; r < order.size(); ++r) renumber[order[r].second] = static_cast<std::uint16_t>(r + 1);
+  for (std::size_t r = 0; r < order.size(); ++r)
+    renumber[order[r].second] = static_cast<std::uint16_t>(r + 1);
   std::vector<std::uint16_t> lut(65536, 0);
   for (const auto& [label, voxels] : count) {
     const int to = target.count(label) ? target[label] : label;
@@ -124,7 +127,8 @@ std::vector<FragmentInfo> labelSizes(const LabelImage& labels) {
   std::vector<FragmentInfo> out;
   for (int label = 1; label < 65536; ++label)
     if (count[label]) out.push_back({label, count[label], count[label] * vv});
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.voxels > b.voxels; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return a.voxels > b.voxels; });
   return out;
 }
 
@@ -153,9 +157,11 @@ Segmentation segmentFragments(const HuImage& ct, const SegmentationOptions& opti
     components->Update();
     cropped = components->GetOutput();
   }
-  const auto minVoxels = static_cast<std::int64_t>(std::ceil(options.minFragmentMm3 / voxelVolume(ct)));
+  const auto minVoxels =
+      static_cast<std::int64_t>(std::ceil(options.minFragmentMm3 / voxelVolume(ct)));
   Segmentation result;
-  std::vector<FragmentInfo> sizes = mergeSmallAndRelabel(*cropped, std::max<std::int64_t>(1, minVoxels));
+  std::vector<FragmentInfo> sizes =
+      mergeSmallAndRelabel(*cropped, std::max<std::int64_t>(1, minVoxels));
   if (sizes.empty()) {
     std::ostringstream msg;
     msg << "the bone at " << options.thresholdHu << " HU holds no fragment of at least "

@@ -30,13 +30,13 @@ struct SegmentationOptions {
 };
 
 struct FragmentInfo {
-  int label = 0;               ///< 1 = largest
+  int label = 0;  ///< 1 = largest
   std::int64_t voxels = 0;
   double volumeMm3 = 0;
 };
 
 struct Segmentation {
-  LabelImage::Pointer labels;  ///< on the CT's grid; 0 = background
+  LabelImage::Pointer labels;           ///< on the CT's grid; 0 = background
   std::vector<FragmentInfo> fragments;  ///< sorted by size, largest first
 };
 
@@ -50,7 +50,7 @@ std::vector<FragmentInfo> labelSizes(const LabelImage& labels);
 /// Dice overlap of each ground-truth label with the automatic label that overlaps it most.
 struct DiceMatch {
   int truthLabel = 0;
-  int matchedLabel = 0;     ///< 0 when nothing overlaps
+  int matchedLabel = 0;  ///< 0 when nothing overlaps
   double dice = 0;
   double truthMm3 = 0;
 };

@@ -32,7 +32,8 @@ FragmentMesher::FragmentMesher(FragmentContours contours)
     : contours_(std::move(contours)), cloud_(makePointCloud(contours_)) {
   if (cloud_.size() == 0)
     throw InputError("fragment " + std::to_string(contours_.label) + " piece " +
-                     std::to_string(contours_.piece) + " has no contour of 3 or more points to mesh");
+                     std::to_string(contours_.piece) +
+                     " has no contour of 3 or more points to mesh");
 }
 
 void FragmentMesher::invalidateFrom(Stage stage) {
@@ -45,10 +46,11 @@ void FragmentMesher::update(const PipelineOptions& options, const std::atomic<bo
     if (cancel && cancel->load()) throw Cancelled();
   };
   using Step = void (FragmentMesher::*)(const PipelineOptions&);
-  constexpr std::pair<Stage, Step> steps[] = {
-      {Stage::Tree, &FragmentMesher::buildTree},         {Stage::Clusters, &FragmentMesher::buildClusters},
-      {Stage::Patches, &FragmentMesher::buildPatches},   {Stage::Sewing, &FragmentMesher::sew},
-      {Stage::Validation, &FragmentMesher::validateMesh}};
+  constexpr std::pair<Stage, Step> steps[] = {{Stage::Tree, &FragmentMesher::buildTree},
+                                              {Stage::Clusters, &FragmentMesher::buildClusters},
+                                              {Stage::Patches, &FragmentMesher::buildPatches},
+                                              {Stage::Sewing, &FragmentMesher::sew},
+                                              {Stage::Validation, &FragmentMesher::validateMesh}};
   for (const auto& [stage, step] : steps) {
     if (index(stage) < firstStale_) continue;
     checkCancel();
@@ -91,7 +93,8 @@ void FragmentMesher::buildPatches(const PipelineOptions& options) {
     PatchStats stats;
     Patch patch = buildPatch(cloud_, clusters_[c], options.patches, &stats);
     patchStats_.add(stats);
-    if (patches_.empty() || patches_.back().leaf != clusterLeaf_[c]) patches_.push_back({clusterLeaf_[c], {}});
+    if (patches_.empty() || patches_.back().leaf != clusterLeaf_[c])
+      patches_.push_back({clusterLeaf_[c], {}});
     patches_.back().patches.push_back(std::move(patch));
   }
 }

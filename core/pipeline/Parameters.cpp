@@ -13,8 +13,8 @@ using K = ParameterKind;
 
 const std::array kParameters = {
     Parameter{"segmentation.threshold_hu", "threshold", "Bone threshold", "HU",
-              "voxels at or above this value are bone", Stage::Segmentation, K::Real, -1000, 4000, 10,
-              [](const PipelineOptions& o) { return o.segmentation.thresholdHu; },
+              "voxels at or above this value are bone", Stage::Segmentation, K::Real, -1000, 4000,
+              10, [](const PipelineOptions& o) { return o.segmentation.thresholdHu; },
               [](PipelineOptions& o, double v) { o.segmentation.thresholdHu = v; }},
     Parameter{"segmentation.fill_holes", "fill-holes", "Fill holes per slice", "",
               "fill enclosed holes (marrow, pores) slice by slice before finding fragments",
@@ -39,8 +39,9 @@ const std::array kParameters = {
               [](const PipelineOptions& o) { return o.contours.simplifyToleranceMm; },
               [](PipelineOptions& o, double v) { o.contours.simplifyToleranceMm = v; }},
     Parameter{"tree.max_depth", "tree-depth", "Tree depth", "levels",
-              "deepest level of the tetra-tree (1 = the 8 root cones only)", Stage::Tree, K::Integer, 1,
-              13, 1, [](const PipelineOptions& o) { return double(o.tree.maxDepth); },
+              "deepest level of the tetra-tree (1 = the 8 root cones only)", Stage::Tree,
+              K::Integer, 1, 13, 1,
+              [](const PipelineOptions& o) { return double(o.tree.maxDepth); },
               [](PipelineOptions& o, double v) { o.tree.maxDepth = int(v); }},
     Parameter{"tree.max_leaf_points", "leaf-size", "Leaf size", "points",
               "a tetra-cone holding more contour points than this is split in 4", Stage::Tree,
@@ -88,16 +89,19 @@ const std::array kParameters = {
               Stage::Sewing, K::Flag, 0, 1, 1,
               [](const PipelineOptions& o) { return double(o.sewing.fillCaps); },
               [](PipelineOptions& o, double v) { o.sewing.fillCaps = v != 0; }},
-    Parameter{"sewing.fallback", "fallback", "Fallback closing", "",
-              "close loops the hierarchy leaves open over their own vertices (counted in the report)",
-              Stage::Sewing, K::Flag, 0, 1, 1,
-              [](const PipelineOptions& o) { return double(o.sewing.fallback); },
-              [](PipelineOptions& o, double v) { o.sewing.fallback = v != 0; }},
+    Parameter{
+        "sewing.fallback", "fallback", "Fallback closing", "",
+        "close loops the hierarchy leaves open over their own vertices (counted in the report)",
+        Stage::Sewing, K::Flag, 0, 1, 1,
+        [](const PipelineOptions& o) { return double(o.sewing.fallback); },
+        [](PipelineOptions& o, double v) { o.sewing.fallback = v != 0; }},
 };
 
 }  // namespace
 
-std::span<const Parameter> parameters() { return kParameters; }
+std::span<const Parameter> parameters() {
+  return kParameters;
+}
 
 const Parameter* findParameter(std::string_view key) {
   for (const Parameter& p : kParameters)
@@ -107,10 +111,11 @@ const Parameter* findParameter(std::string_view key) {
 
 void setParameter(PipelineOptions& options, const Parameter& p, double value) {
   const bool integral = p.kind != ParameterKind::Real;
-  if (!std::isfinite(value) || value < p.min || value > p.max || (integral && value != std::floor(value))) {
+  if (!std::isfinite(value) || value < p.min || value > p.max ||
+      (integral && value != std::floor(value))) {
     std::ostringstream msg;
-    msg << p.label << " (" << p.key << ") must be " << (integral ? "an integer " : "") << "between " << p.min
-        << " and " << p.max << (p.unit.empty() ? "" : " ") << p.unit << "; got " << value;
+    msg << p.label << " (" << p.key << ") must be " << (integral ? "an integer " : "") << "between "
+        << p.min << " and " << p.max << (p.unit.empty() ? "" : " ") << p.unit << "; got " << value;
     throw InputError(msg.str());
   }
   p.set(options, value);

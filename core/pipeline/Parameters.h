@@ -20,7 +20,7 @@ struct Parameter {
   std::string_view help;   ///< tooltip and --help text
   Stage stage;             ///< the first stage a change re-runs
   ParameterKind kind;
-  double min, max, step;   ///< valid range and the viewer's step
+  double min, max, step;  ///< valid range and the viewer's step
   double (*get)(const PipelineOptions&);
   void (*set)(PipelineOptions&, double);
 };

@@ -36,7 +36,9 @@ void Pipeline::setStudy(Study study, LabelImage::Pointer givenLabels) {
   firstStale_ = labelsGiven_ ? index(Stage::Contours) : index(Stage::Segmentation);
 }
 
-void Pipeline::setOptions(const PipelineOptions& options) { options_ = options; }
+void Pipeline::setOptions(const PipelineOptions& options) {
+  options_ = options;
+}
 
 void Pipeline::segment() {
   Segmentation s = segmentFragments(*study_.ct, options_.segmentation);
@@ -50,7 +52,8 @@ void Pipeline::extract() {
   masks_.clear();
   contourSeconds_.clear();
   if (labelsGiven_) labelInfo_ = labelSizes(*labels_);
-  if (labelInfo_.empty()) throw InputError("the label map holds no label (every voxel is 0): nothing to mesh");
+  if (labelInfo_.empty())
+    throw InputError("the label map holds no label (every voxel is 0): nothing to mesh");
   const GridFrame frame = gridFrameOf(*labels_);
   for (PieceMask& mask : labelPieces(*labels_, options_.contours)) {
     const auto start = std::chrono::steady_clock::now();
@@ -68,7 +71,8 @@ void Pipeline::extract() {
   if (pieces_.empty()) {
     std::string msg = "no fragment piece can be meshed:";
     for (const PieceProblem& p : problems_)
-      msg += "\n  label " + std::to_string(p.label) + " piece " + std::to_string(p.piece) + ": " + p.message;
+      msg += "\n  label " + std::to_string(p.label) + " piece " + std::to_string(p.piece) + ": " +
+             p.message;
     throw InputError(msg);
   }
 }
@@ -76,7 +80,9 @@ void Pipeline::extract() {
 void Pipeline::run(const ProgressFn& progress, const std::atomic<bool>* cancel, int threads) {
   if (!study_.ct) throw InputError("no study is open");
   const std::size_t changed = firstChangedStage(applied_, options_);
-  if (changed <= index(Stage::Contours)) firstStale_ = std::min(firstStale_, std::max(changed, labelsGiven_ ? index(Stage::Contours) : changed));
+  if (changed <= index(Stage::Contours))
+    firstStale_ =
+        std::min(firstStale_, std::max(changed, labelsGiven_ ? index(Stage::Contours) : changed));
   auto report = [&](Stage s, std::size_t done) {
     if (progress) progress({s, done, pieces_.size()});
   };
@@ -107,8 +113,9 @@ void Pipeline::run(const ProgressFn& progress, const std::atomic<bool>* cancel, 
   for (auto& p : pieces_) order.push_back(p.get());
   std::stable_sort(order.begin(), order.end(),
                    [](auto* a, auto* b) { return a->cloud().size() > b->cloud().size(); });
-  const unsigned workers = std::max(1u, std::min<unsigned>(threads > 0 ? unsigned(threads) : std::thread::hardware_concurrency(),
-                                                           unsigned(order.size())));
+  const unsigned workers = std::max(
+      1u, std::min<unsigned>(threads > 0 ? unsigned(threads) : std::thread::hardware_concurrency(),
+                             unsigned(order.size())));
   std::atomic<std::size_t> next{0}, done{0};
   std::exception_ptr failure;
   std::mutex mutex;

@@ -39,7 +39,8 @@ class Pipeline {
   /// Brings every stage up to date. Pieces are meshed in parallel (@p threads, 0 = all cores).
   /// @throws Cancelled (the previous results of unfinished stages are then stale, not lost:
   ///         the next run() redoes them), InputError for a study with no bone or empty labels
-  void run(const ProgressFn& progress = {}, const std::atomic<bool>* cancel = nullptr, int threads = 0);
+  void run(const ProgressFn& progress = {}, const std::atomic<bool>* cancel = nullptr,
+           int threads = 0);
 
   const Study& study() const { return study_; }
   bool labelsGiven() const { return labelsGiven_; }

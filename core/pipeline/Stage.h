@@ -20,7 +20,9 @@ inline constexpr std::size_t kStageCount = 7;
 /// A readable name ("sewing") for progress, logs and the report.
 const char* toString(Stage stage);
 
-inline std::size_t index(Stage s) { return static_cast<std::size_t>(s); }
+inline std::size_t index(Stage s) {
+  return static_cast<std::size_t>(s);
+}
 
 /// Seconds spent per stage.
 using StageSeconds = std::array<double, kStageCount>;

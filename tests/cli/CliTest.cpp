@@ -24,7 +24,8 @@ Result cli(const std::string& args) {
   const std::string command = std::string(FRAGMESH_CLI) + " " + args + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) r.output.append(buffer.data(), n);
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    r.output.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
@@ -33,8 +34,9 @@ Result cli(const std::string& args) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("fragmesh-cli-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("fragmesh-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -48,19 +50,22 @@ TEST_F(Cli, VersionAndHelp) {
   EXPECT_NE(v.output.find("fragmesh-cli"), std::string::npos);
   const Result h = cli("mesh --help");
   EXPECT_EQ(h.code, 0);
-  for (const char* flag : {"--sewing-threshold", "--two-to-two", "--cluster-distance", "--tree-depth", "--compare-mc"})
+  for (const char* flag :
+       {"--sewing-threshold", "--two-to-two", "--cluster-distance", "--tree-depth", "--compare-mc"})
     EXPECT_NE(h.output.find(flag), std::string::npos) << flag;
 }
 
 TEST_F(Cli, MeshesThePatellaAndWritesTheReport) {
-  const Result r = cli("mesh phantom:patella --quiet --out " + path("out") + " --report " + path("report.json"));
+  const Result r =
+      cli("mesh phantom:patella --quiet --out " + path("out") + " --report " + path("report.json"));
   ASSERT_EQ(r.code, 0) << r.output;
   std::ifstream in(path("report.json"));
   const auto report = nlohmann::json::parse(in);
   ASSERT_EQ(report["pieces"].size(), 1u);
   const auto& piece = report["pieces"][0];
-  for (const char* key : {"label", "piece", "voxels", "contour_points", "vertices", "triangles", "closed", "manifold",
-                          "self_intersections", "components", "vertices_off_contours", "volume_mm3", "mesh_file", "seconds"})
+  for (const char* key : {"label", "piece", "voxels", "contour_points", "vertices", "triangles",
+                          "closed", "manifold", "self_intersections", "components",
+                          "vertices_off_contours", "volume_mm3", "mesh_file", "seconds"})
     EXPECT_TRUE(piece.contains(key)) << key;
   EXPECT_TRUE(piece["closed"].get<bool>());
   EXPECT_TRUE(piece["manifold"].get<bool>());
@@ -70,7 +75,8 @@ TEST_F(Cli, MeshesThePatellaAndWritesTheReport) {
   EXPECT_TRUE(fs::exists(piece["mesh_file"].get<std::string>()));
   EXPECT_TRUE(report.contains("totals"));
   // No temporary file is left behind by the atomic writes.
-  for (const auto& e : fs::directory_iterator(path("out"))) EXPECT_EQ(e.path().extension(), ".stl") << e.path();
+  for (const auto& e : fs::directory_iterator(path("out")))
+    EXPECT_EQ(e.path().extension(), ".stl") << e.path();
 }
 
 TEST_F(Cli, BadInputGivesAClearMessageAndExitCode1) {

@@ -33,7 +33,8 @@ TEST(Simplify, KeepsOnlyOriginalPointsAndCorners) {
   const Contour s = simplifyContour(c, 0.1);
   std::set<std::tuple<double, double, double>> original;
   for (const Vec3& p : c.points) original.emplace(p.x(), p.y(), p.z());
-  for (const Vec3& p : s.points) EXPECT_TRUE(original.count({p.x(), p.y(), p.z()})) << p.transpose();
+  for (const Vec3& p : s.points)
+    EXPECT_TRUE(original.count({p.x(), p.y(), p.z()})) << p.transpose();
   // Four corners, the bump and its two neighbours survive a 0.1 mm tolerance.
   EXPECT_EQ(s.points.size(), 7u);
   EXPECT_EQ(s.slice, 3);

@@ -47,7 +47,8 @@ TEST(ContourExtraction, SingleVoxelGivesADiamondAroundIt) {
 
 TEST(ContourExtraction, RingKeepsOuterAndRemovesInnerContour) {
   // The hole is not filled here (a label map is taken as given): its contour is inner.
-  const auto labels = labelMap({{".......", ".11111.", ".1...1.", ".1...1.", ".1...1.", ".11111.", "......."}});
+  const auto labels =
+      labelMap({{".......", ".11111.", ".1...1.", ".1...1.", ".1...1.", ".11111.", "......."}});
   const auto fragments = extractContours(*labels, {});
   ASSERT_EQ(fragments.size(), 1u);
   EXPECT_EQ(fragments[0].contours.size(), 1u);
@@ -59,7 +60,8 @@ TEST(ContourExtraction, RingKeepsOuterAndRemovesInnerContour) {
 }
 
 TEST(ContourExtraction, IslandInsideAHoleIsRemovedToo) {
-  const auto labels = labelMap({{".........", ".1111111.", ".1.....1.", ".1..1..1.", ".1.....1.", ".1111111.", "........."}});
+  const auto labels = labelMap({{".........", ".1111111.", ".1.....1.", ".1..1..1.", ".1.....1.",
+                                 ".1111111.", "........."}});
   ContourOptions options;
   options.minPieceVoxels = 1;
   const auto fragments = extractContours(*labels, options);
@@ -74,7 +76,8 @@ TEST(ContourExtraction, IslandInsideAHoleIsRemovedToo) {
 TEST(ContourExtraction, NestedContoursOfOneSliceAreFilteredByInclusion) {
   auto square = [](double x0, double y0, double side) {
     Contour c;
-    for (const Vec2& v : {Vec2(x0, y0), Vec2(x0 + side, y0), Vec2(x0 + side, y0 + side), Vec2(x0, y0 + side)}) {
+    for (const Vec2& v :
+         {Vec2(x0, y0), Vec2(x0 + side, y0), Vec2(x0 + side, y0 + side), Vec2(x0, y0 + side)}) {
       c.grid.push_back(v);
       c.points.emplace_back(v.x(), v.y(), 0);
     }
@@ -82,7 +85,8 @@ TEST(ContourExtraction, NestedContoursOfOneSliceAreFilteredByInclusion) {
   };
   std::vector<Contour> inner;
   // Given smallest first: order must not matter.
-  const auto kept = keepOuterContours({square(3, 3, 1), square(20, 0, 5), square(2, 2, 4), square(0, 0, 10)}, &inner);
+  const auto kept = keepOuterContours(
+      {square(3, 3, 1), square(20, 0, 5), square(2, 2, 4), square(0, 0, 10)}, &inner);
   ASSERT_EQ(kept.size(), 2u);
   EXPECT_EQ(inner.size(), 2u);
   EXPECT_DOUBLE_EQ(std::abs(signedArea(kept[0].grid)), 100.0);
@@ -90,7 +94,8 @@ TEST(ContourExtraction, NestedContoursOfOneSliceAreFilteredByInclusion) {
 }
 
 TEST(ContourExtraction, PiecesAndLabelsAreSeparateAndDiagonalsConnect) {
-  const auto labels = labelMap({{"11...22", "11...22", ".......", "1......"}, {"11.....", ".1.....", ".......", "......."}});
+  const auto labels = labelMap(
+      {{"11...22", "11...22", ".......", "1......"}, {"11.....", ".1.....", ".......", "......."}});
   ContourOptions options;
   options.minPieceVoxels = 1;
   const auto fragments = extractContours(*labels, options);

@@ -16,11 +16,13 @@ namespace fm {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path dataDir() { return fs::path(FRAGMESH_DATA_DIR); }
+fs::path dataDir() {
+  return fs::path(FRAGMESH_DATA_DIR);
+}
 
-#define REQUIRE_DATA(sub)                                                                      \
-  if (!fs::exists(dataDir() / sub)) GTEST_SKIP() << "real data not found: " << (dataDir() / sub) \
-                                                 << " (see ../shared/data/README.md)"
+#define REQUIRE_DATA(sub)           \
+  if (!fs::exists(dataDir() / sub)) \
+  GTEST_SKIP() << "real data not found: " << (dataDir() / sub) << " (see ../shared/data/README.md)"
 
 TEST(RealData, AbdomenDicomLoadsAs512x512x20InHU) {
   REQUIRE_DATA("abdomen-dicom");
@@ -33,7 +35,8 @@ TEST(RealData, AbdomenDicomLoadsAs512x512x20InHU) {
   EXPECT_NEAR(s.ct->GetSpacing()[2], 2.0, 1e-3);
   EXPECT_NEAR(s.ct->GetSpacing()[0], 0.977, 1e-3);
   const auto [lo, hi] = valueRange(*s.ct);
-  // Air at about -1000 HU and bone above 1000 HU: the rescale to HU was applied (JPEG 2000 decoded).
+  // Air at about -1000 HU and bone above 1000 HU: the rescale to HU was applied (JPEG 2000
+  // decoded).
   EXPECT_LT(lo, -900.0f);
   EXPECT_GT(hi, 1000.0f);
 }
@@ -45,7 +48,8 @@ TEST(RealData, AbdomenNiftiKeepsItsOrientationInLps) {
   EXPECT_EQ(size[0], 122u);
   EXPECT_EQ(size[1], 101u);
   EXPECT_EQ(size[2], 112u);
-  const auto labels = loadLabelMap(dataDir() / "abdomen-ct/abdomen_3mm_bone_labels.nii.gz", s.ct.GetPointer());
+  const auto labels =
+      loadLabelMap(dataDir() / "abdomen-ct/abdomen_3mm_bone_labels.nii.gz", s.ct.GetPointer());
   EXPECT_GE(labelSizes(*labels).size(), 5u);
 }
 
@@ -53,7 +57,8 @@ TEST(RealData, AbdomenNiftiKeepsItsOrientationInLps) {
 TEST(RealData, PelvisContoursAreOuterAndOnPixelEdgeMidpoints) {
   REQUIRE_DATA("pelvis-fracture");
   const Study s = loadStudy(dataDir() / "pelvis-fracture/001_ct.nii.gz");
-  const auto labels = loadLabelMap(dataDir() / "pelvis-fracture/001_labels.nii.gz", s.ct.GetPointer());
+  const auto labels =
+      loadLabelMap(dataDir() / "pelvis-fracture/001_labels.nii.gz", s.ct.GetPointer());
   const auto fragments = extractContours(*labels, {});
   std::set<int> labelsSeen;
   for (const auto& f : fragments) labelsSeen.insert(f.label);
@@ -74,7 +79,8 @@ TEST(RealData, PelvisContoursAreOuterAndOnPixelEdgeMidpoints) {
         for (const Contour* b : contours) {
           if (a == b) continue;
           ++pairs;
-          ASSERT_FALSE(polygonInside(a->grid, b->grid)) << "label " << f.label << " slice " << slice;
+          ASSERT_FALSE(polygonInside(a->grid, b->grid))
+              << "label " << f.label << " slice " << slice;
         }
       }
     }
@@ -90,12 +96,14 @@ TEST(RealData, PelvisContoursAreOuterAndOnPixelEdgeMidpoints) {
 TEST(RealData, PelvisAutomaticFragmentsAgainstTruth) {
   REQUIRE_DATA("pelvis-fracture");
   const Study s = loadStudy(dataDir() / "pelvis-fracture/001_ct.nii.gz");
-  const auto truth = loadLabelMap(dataDir() / "pelvis-fracture/001_labels.nii.gz", s.ct.GetPointer());
+  const auto truth =
+      loadLabelMap(dataDir() / "pelvis-fracture/001_labels.nii.gz", s.ct.GetPointer());
   const Segmentation seg = segmentFragments(*s.ct, {});
   double sum = 0;
   const auto matches = compareWithTruth(*seg.labels, *truth);
   for (const DiceMatch& m : matches) {
-    std::printf("truth %2d -> %2d  %7.1f cm3  Dice %.4f\n", m.truthLabel, m.matchedLabel, m.truthMm3 / 1000, m.dice);
+    std::printf("truth %2d -> %2d  %7.1f cm3  Dice %.4f\n", m.truthLabel, m.matchedLabel,
+                m.truthMm3 / 1000, m.dice);
     sum += m.dice;
     if (m.truthLabel == 21) {
       EXPECT_GT(m.dice, 0.97);

@@ -36,10 +36,12 @@ TEST(Segmentation, LongBoneFragmentsApartAreSeparateComponents) {
   for (const DiceMatch& m : compareWithTruth(*s.labels, *toItkImage(p.truth))) {
     // Large fragments match closely; a small shaft piece is dominated by partial volume at its
     // fracture ends, where the open medullary canal is not filled slice by slice.
-    EXPECT_GT(m.dice, m.truthMm3 > 10000 ? 0.9 : 0.6) << m.truthLabel << " " << m.truthMm3 << " mm3";
+    EXPECT_GT(m.dice, m.truthMm3 > 10000 ? 0.9 : 0.6)
+        << m.truthLabel << " " << m.truthMm3 << " mm3";
     EXPECT_NE(m.matchedLabel, 0);
   }
-  for (std::size_t f = 1; f < s.fragments.size(); ++f) EXPECT_GE(s.fragments[f - 1].voxels, s.fragments[f].voxels);
+  for (std::size_t f = 1; f < s.fragments.size(); ++f)
+    EXPECT_GE(s.fragments[f - 1].voxels, s.fragments[f].voxels);
 }
 
 TEST(Segmentation, HoleFillingRemovesInnerContours) {
@@ -89,7 +91,7 @@ TEST(Segmentation, SmallFragmentsMergeIntoTheirNeighbourOrVanish) {
   for (int k = 0; k < 3; ++k)
     for (int j = 1; j < 5; ++j)
       for (int i = 1; i < 5; ++i) ct.at(i, j, k) = 1000.0f;  // 48 voxels
-  ct.at(8, 2, 1) = 1000.0f;                                 // a speck far away
+  ct.at(8, 2, 1) = 1000.0f;                                  // a speck far away
   SegmentationOptions o;
   o.minFragmentMm3 = 10;
   const Segmentation s = segmentFragments(*toItkImage(ct), o);

@@ -33,10 +33,11 @@ TEST(LongBonePhantom, AdaptiveLeavesStayBalanced) {
     std::sort(sizes.begin(), sizes.end());
     ASSERT_FALSE(sizes.empty());
     const std::size_t median = sizes[sizes.size() / 2];
-    std::printf("longbone fragment %d: %zu points, %zu non-empty leaves, depth %d, points per leaf "
-                "min/median/max %zu / %zu / %zu\n",
-                piece->contours().label, piece->cloud().size(), sizes.size(), tree.depth(), sizes.front(),
-                median, sizes.back());
+    std::printf(
+        "longbone fragment %d: %zu points, %zu non-empty leaves, depth %d, points per leaf "
+        "min/median/max %zu / %zu / %zu\n",
+        piece->contours().label, piece->cloud().size(), sizes.size(), tree.depth(), sizes.front(),
+        median, sizes.back());
     // No leaf holds more than the limit unless the depth limit stopped it, and the median leaf is
     // a fair share of the limit: the dense ends were split further than the shaft.
     for (NodeId leaf : tree.leaves()) {

@@ -33,7 +33,8 @@ TEST(Parameters, EachParameterInvalidatesItsOwnStage) {
   for (const Parameter& p : parameters()) {
     PipelineOptions changed;
     const double v = p.get(changed);
-    const double other = p.kind == ParameterKind::Flag ? 1 - v : (v + p.step <= p.max ? v + p.step : v - p.step);
+    const double other =
+        p.kind == ParameterKind::Flag ? 1 - v : (v + p.step <= p.max ? v + p.step : v - p.step);
     setParameter(changed, p, other);
     EXPECT_EQ(p.get(changed), other) << p.key;
     EXPECT_EQ(firstChangedStage(PipelineOptions{}, changed), index(p.stage)) << p.key;
@@ -50,7 +51,8 @@ TEST(Parameters, OutOfRangeValuesAreRefusedWithTheirName) {
     EXPECT_NE(std::string(e.what()).find("Tree depth"), std::string::npos) << e.what();
   }
   EXPECT_THROW(setParameter(o, *findParameter("sewing.max_gap_mm"), -1), InputError);
-  EXPECT_THROW(setParameter(o, *findParameter("segmentation.threshold_hu"), std::nan("")), InputError);
+  EXPECT_THROW(setParameter(o, *findParameter("segmentation.threshold_hu"), std::nan("")),
+               InputError);
 }
 
 }  // namespace

@@ -18,7 +18,9 @@ Study patellaStudy() {
   return s;
 }
 
-std::size_t runsOf(const Pipeline& p, Stage s) { return p.pieces().front()->runs()[index(s)]; }
+std::size_t runsOf(const Pipeline& p, Stage s) {
+  return p.pieces().front()->runs()[index(s)];
+}
 
 TEST(Pipeline, PatellaGivesOneValidClosedMesh) {
   Pipeline p;
@@ -135,7 +137,8 @@ TEST(Pipeline, OneSliceFragmentsAreReportedNotMeshed) {
   p.run();
   ASSERT_EQ(p.pieces().size(), 1u);
   ASSERT_EQ(p.problems().size(), 1u);
-  EXPECT_NE(p.problems()[0].message.find("single slice"), std::string::npos) << p.problems()[0].message;
+  EXPECT_NE(p.problems()[0].message.find("single slice"), std::string::npos)
+      << p.problems()[0].message;
   EXPECT_TRUE(p.pieces().front()->report().valid());
 }
 

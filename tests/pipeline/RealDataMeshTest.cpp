@@ -13,15 +13,19 @@ namespace fm {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path dataDir() { return fs::path(FRAGMESH_DATA_DIR); }
+fs::path dataDir() {
+  return fs::path(FRAGMESH_DATA_DIR);
+}
 
 class PelvisMesh : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
   const fs::path ct = dataDir() / "pelvis-fracture" / (GetParam() + "_ct.nii.gz");
-  if (!fs::exists(ct)) GTEST_SKIP() << "real data not found: " << ct << " (see ../shared/data/README.md)";
+  if (!fs::exists(ct))
+    GTEST_SKIP() << "real data not found: " << ct << " (see ../shared/data/README.md)";
   Study study = loadStudy(ct);
-  auto labels = loadLabelMap(dataDir() / "pelvis-fracture" / (GetParam() + "_labels.nii.gz"), study.ct.GetPointer());
+  auto labels = loadLabelMap(dataDir() / "pelvis-fracture" / (GetParam() + "_labels.nii.gz"),
+                             study.ct.GetPointer());
   Pipeline pipeline;
   pipeline.setStudy(std::move(study), labels);
   pipeline.run();
@@ -30,16 +34,18 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
   for (const auto& piece : pipeline.pieces()) {
     const FragmentMesher& m = *piece;
-    SCOPED_TRACE("label " + std::to_string(m.contours().label) + " piece " + std::to_string(m.contours().piece));
+    SCOPED_TRACE("label " + std::to_string(m.contours().label) + " piece " +
+                 std::to_string(m.contours().piece));
     // The tetra-tree partitions the real points and its envelopes hold them (issue 3).
     EXPECT_TRUE(test::partitionHolds(m.tree(), m.cloud(), 2e7));
     EXPECT_TRUE(test::envelopesHold(m.tree(), m.cloud()));
     const MeshReport& r = m.report();
-    std::printf("%s label %2d piece %d: %6zu points %7zu triangles closed %d manifold %d outward %d "
-                "self %zu components %zu off %zu volume %.1f cm3 fallback %zu\n",
-                GetParam().c_str(), m.contours().label, m.contours().piece, m.cloud().size(), r.triangles,
-                r.closed, r.manifold, r.outward, r.selfIntersections, r.components, r.verticesOffContours,
-                r.volumeMm3 / 1000, m.sewing().counts.fallbackLoops);
+    std::printf(
+        "%s label %2d piece %d: %6zu points %7zu triangles closed %d manifold %d outward %d "
+        "self %zu components %zu off %zu volume %.1f cm3 fallback %zu\n",
+        GetParam().c_str(), m.contours().label, m.contours().piece, m.cloud().size(), r.triangles,
+        r.closed, r.manifold, r.outward, r.selfIntersections, r.components, r.verticesOffContours,
+        r.volumeMm3 / 1000, m.sewing().counts.fallbackLoops);
     // One vertex = one contour point, for life: nothing moved, nothing added.
     EXPECT_EQ(r.verticesOffContours, 0u);
     EXPECT_EQ(r.coincidentVertices, 0u);
