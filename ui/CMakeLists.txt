@@ -7,6 +7,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor Filt
 
 fragmesh_add_library(ui
   SOURCES
+    AboutDialog.cpp
     Controller.cpp
     Document.cpp
     FragmentTable.cpp

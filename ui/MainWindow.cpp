@@ -2,6 +2,7 @@
 
 #include "core/imaging/ImageIO.h"
 #include "core/phantom/PhantomKind.h"
+#include "ui/AboutDialog.h"
 #include "ui/FragmentTable.h"
 #include "ui/LayerPanel.h"
 #include "ui/MeshExport.h"
@@ -181,12 +182,19 @@ void MainWindow::buildMenus() {
     examples->addAction(tr("%1 phantom").arg(name), this,
                         [this, kind] { controller_->open(QString("phantom:") + kind); });
   }
-  help->addAction(tr("&About FragMesh"), this, [this] {
-    QMessageBox::about(this, tr("About FragMesh"),
-                       tr("FragMesh turns CT scans of fractured bones into one compact closed "
-                          "triangle mesh per fragment (contours → tetra-tree → patches → "
-                          "hierarchical sewing). Its vertices are exactly the CT contour points."));
-  });
+  help->addAction(tr("&About FragMesh"), this, &MainWindow::showAbout);
+}
+
+AboutDialog* MainWindow::showAbout() {
+  QString text = versionText_;
+  if (text.isEmpty())
+    text =
+        QString("%1 %2\n  Qt %3")
+            .arg(QApplication::applicationName(), QApplication::applicationVersion(), qVersion());
+  auto* dialog = new AboutDialog(text, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->show();
+  return dialog;
 }
 
 void MainWindow::openDicomFolder() {

@@ -16,6 +16,7 @@ class QPushButton;
 
 namespace fm::ui {
 
+class AboutDialog;
 class FragmentTable;
 class LayerPanel;
 class MeshView;
@@ -40,6 +41,11 @@ class MainWindow : public QMainWindow {
   void saveWorkspaceTo(const std::filesystem::path& path);
   void loadWorkspaceFrom(const std::filesystem::path& path);
 
+  /// The build's version text for Help ▸ About (fm::versionText: version, commit, libraries).
+  void setVersionText(const QString& text) { versionText_ = text; }
+  /// Shows the About dialog without blocking (deleted when closed) and returns it.
+  AboutDialog* showAbout();
+
  private:
   void buildMenus();
   QWidget* buildSlicePane();
@@ -61,6 +67,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_;
   QProgressBar* progress_;
   QPushButton* cancel_;
+  QString versionText_;
 };
 
 }  // namespace fm::ui

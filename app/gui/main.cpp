@@ -1,6 +1,7 @@
 // fragmesh: the viewer. fragmesh [PATH] [--labels FILE] [--screenshots DIR]
 // PATH is a DICOM folder, a volume file or phantom:KIND. --screenshots saves one PNG per view mode
 // of PATH into DIR and quits (the docs' screenshots are made this way).
+#include "app/cli/Version.h"
 #include "ui/MainWindow.h"
 #include "ui/SurfaceFormat.h"
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
 
   try {
     fm::ui::MainWindow window;
+    window.setVersionText(QString::fromStdString(fm::versionText("fragmesh")));
     window.show();
     const QStringList args = parser.positionalArguments();
     if (!args.isEmpty()) window.controller().open(args.first(), parser.value(labels));

@@ -2,16 +2,17 @@
 # DISPLAY is unset (scripts/test.sh also wraps ctest in xvfb-run).
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_ui ViewerTest.cpp ImageCompare.cpp)
-target_link_libraries(test_ui PRIVATE fragmesh::ui Qt6::Test)
+target_link_libraries(test_ui PRIVATE fragmesh::ui fragmesh_gui_version Qt6::Test)
 target_compile_definitions(test_ui PRIVATE
   FRAGMESH_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
-  FRAGMESH_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  FRAGMESH_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  FRAGMESH_VERSION="${PROJECT_VERSION}")
 set_target_properties(test_ui PROPERTIES AUTOMOC ON)
 fragmesh_configure_target(test_ui)
 vtk_module_autoinit(TARGETS test_ui MODULES ${VTK_LIBRARIES})
 
 set(ui_tests openPatella sewingReplayEnd sewingThresholdReRunsOnlySewing pickIsolatesCone
-  badInputKeepsResults runKeepsGuiResponsive workspaceRoundTrip exportAll imageSlices imageConesLevel1 imagePatches imageMesh)
+  badInputKeepsResults runKeepsGuiResponsive workspaceRoundTrip exportAll imageSlices imageConesLevel1 imagePatches imageMesh aboutShowsVersions)
 foreach(t ${ui_tests})
   add_test(NAME ui.${t}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh $<TARGET_FILE:test_ui> ${t})

@@ -2,7 +2,10 @@
 // picking and isolation, workspace and export, and image regressions of four view modes.
 #include "ImageCompare.h"
 
+#include "app/cli/Version.h"
+
 #include "core/pipeline/Parameters.h"
+#include "ui/AboutDialog.h"
 #include "ui/FragmentTable.h"
 #include "ui/Isolation.h"
 #include "ui/LayerPanel.h"
@@ -15,6 +18,7 @@
 #include "ui/Workspace.h"
 
 #include <QApplication>
+#include <QPointer>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTemporaryDir>
@@ -243,6 +247,19 @@ class ViewerTest : public QObject {
   void imageMesh() {
     const QString why = checkAgainstBaseline(render3d({Layer::Mesh}), "mesh");
     QVERIFY2(why.isEmpty(), qPrintable(why));
+  }
+
+  void aboutShowsVersions() {
+    window_->setVersionText(QString::fromStdString(versionText("fragmesh")));
+    QPointer<AboutDialog> about = window_->showAbout();
+    QVERIFY(QTest::qWaitForWindowExposed(about.data()));
+    const QString text = about->text();
+    QVERIFY2(text.contains(QString("fragmesh %1 (git ").arg(FRAGMESH_VERSION)), qPrintable(text));
+    for (const char* library : {"VTK 9", "ITK 5", "OpenMesh ", "GDCM ", "Qt 6"})
+      QVERIFY2(text.contains(library), qPrintable(text));
+    about->grab().save(FRAGMESH_TEST_BINARY_DIR "/about.png");  // to look at, not compared
+    about->close();
+    QTRY_VERIFY(about.isNull());  // deleted on close
   }
 };
 
