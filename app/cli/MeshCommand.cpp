@@ -37,7 +37,12 @@ json sewingJson(const SewingResult& s) {
           {"fallback_loops", s.counts.fallbackLoops},
           {"open_loops", s.counts.openLoops},
           {"rejected_fills", s.counts.rejectedFills},
-          {"deferred_gaps", s.counts.deferredGaps}};
+          {"deferred_gaps", s.counts.deferredGaps},
+          {"pruned_patch_triangles", s.counts.prunedPatchTriangles},
+          {"crossing_fills", s.counts.crossingFills},
+          {"repair_rounds", s.counts.repairRounds},
+          {"repaired_triangles", s.counts.repairedTriangles},
+          {"unrepaired", s.counts.unrepaired}};
 }
 
 json patchJson(const FragmentMesher& m) {

@@ -122,7 +122,7 @@ std::size_t countInconsistentEdges(std::span<const Triangle> triangles) {
   return countEdges(buildEdgeTable(triangles)).inconsistent;
 }
 
-std::size_t countNonManifoldVertices(std::span<const Triangle> triangles) {
+std::vector<PointId> nonManifoldVertices(std::span<const Triangle> triangles) {
   // Corner 3t + k is triangle t seen from its vertex t[k]; corners of one vertex are united when
   // their triangles share an edge at that vertex, so each fan becomes one set.
   struct Spoke {
@@ -148,17 +148,21 @@ std::size_t countNonManifoldVertices(std::span<const Triangle> triangles) {
       uf.unite(spokes[i].corner, spokes[i - 1].corner);
     }
   }
-  std::size_t count = 0;
+  std::vector<PointId> pinched;
   for (std::size_t begin = 0; begin < spokes.size();) {
     std::size_t end = begin;
     while (end < spokes.size() && spokes[end].centre == spokes[begin].centre) ++end;
     const std::size_t root = uf.find(spokes[begin].corner);
     bool oneFan = true;
     for (std::size_t i = begin; i < end && oneFan; ++i) oneFan = uf.find(spokes[i].corner) == root;
-    count += !oneFan;
+    if (!oneFan) pinched.push_back(spokes[begin].centre);
     begin = end;
   }
-  return count;
+  return pinched;
+}
+
+std::size_t countNonManifoldVertices(std::span<const Triangle> triangles) {
+  return nonManifoldVertices(triangles).size();
 }
 
 std::size_t countDegenerateTriangles(std::span<const Vec3> positions,

@@ -27,6 +27,8 @@ std::size_t countNonManifoldEdges(std::span<const Triangle> triangles);
 /// edges incident to the vertex, as at the apex of a bow-tie. A vertex on a non-manifold edge
 /// is not counted for that edge alone (the edge is counted by countNonManifoldEdges()).
 std::size_t countNonManifoldVertices(std::span<const Triangle> triangles);
+/// The vertices countNonManifoldVertices() counts, ascending.
+std::vector<PointId> nonManifoldVertices(std::span<const Triangle> triangles);
 
 /// Edges used by exactly two triangles that traverse it in the same direction: the two
 /// triangles disagree on which side is outside.

@@ -1,7 +1,9 @@
 #include "core/sewing/SewFragment.h"
 
 #include "core/geometry/Error.h"
+#include "core/mesh/SelfIntersection.h"
 #include "core/mesh/TriangleIntersection.h"
+#include "core/mesh/Validate.h"
 #include "core/sewing/ChainStrip.h"
 #include "core/sewing/EarClipping.h"
 #include "core/sewing/HalfEdgeGuard.h"
@@ -11,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
@@ -53,9 +56,8 @@ struct Job {
   SewKind kind = SewKind::Seam;
   NodeId node = kRootNode;
   double widthMm = 0.0;
-  int slice = 0;               ///< lower slice of the pair; a cap's own slice
-  std::vector<PointId> loop;   ///< the hole (seam, cap) or the lower contour (ring)
-  std::vector<PointId> upper;  ///< ring: the upper contour, forward
+  int slice = 0;              ///< lower slice of the pair; a cap's own slice
+  std::vector<PointId> loop;  ///< the hole; a ring's two contours joined by a keyhole
   std::array<int, 2> patches{-1, -1};
 };
 
@@ -101,12 +103,6 @@ bool overlap(const PointCloud& cloud, const std::vector<PointId>& a,
   return false;
 }
 
-std::vector<PointId> contourFrom(const PointCloud& cloud, PointId start) {
-  std::vector<PointId> out{start};
-  for (PointId p = cloud[start].next; p != start; p = cloud[p].next) out.push_back(p);
-  return out;
-}
-
 class Sewer {
  public:
   Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options)
@@ -129,6 +125,14 @@ class Sewer {
   bool fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                 std::vector<std::vector<PointId>>& polylines, bool& branched);
   void runFallback();
+  /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
+  /// crossings and pinched vertices.
+  bool repairRound(int round);
+  /// Drops the soup triangles flagged in @p drop, keeping the step log a replay of the soup.
+  void dropTriangles(const std::vector<char>& drop);
+  void rebuildSlabIndex();
+  void joinWholeContours(std::vector<std::vector<PointId>>& open,
+                         std::vector<std::vector<PointId>>& whole);
   void addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int slice,
                const std::vector<Triangle>& triangles, std::vector<std::vector<PointId>> polylines,
                double widthMm);
@@ -151,6 +155,7 @@ class Sewer {
   std::map<int, std::vector<int>> slabOwners_;
   std::map<NodeId, std::vector<Job>> jobs_;
   std::vector<Job> caps_;
+  std::map<int, std::vector<std::uint32_t>> contoursBySlice_;
   std::vector<Vec3> positions_;
   std::unordered_map<int, std::vector<std::size_t>> slabIndex_;  ///< soup triangles per pair
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
@@ -366,72 +371,52 @@ void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
   const std::vector<Triangle>& tris = slabTriangles_[k];
   const std::vector<int>& owners = slabOwners_[k];
   const std::vector<SlabHole> holes = findSlabHoles(cloud_, k, lower, upper, tris, owners);
-  std::vector<const SlabHole*> wholeLower, wholeUpper;
+  std::vector<std::vector<PointId>> open, whole;
+  std::vector<std::vector<int>> openPatches;
   for (const SlabHole& hole : holes) {
     if (!hole.closed || hole.loop.size() < 2) continue;
-    const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, hole.loop);
-    if (runs.size() == 1) {
-      (cloud_[hole.loop[0]].slice == k ? wholeLower : wholeUpper).push_back(&hole);
+    if (sliceRuns(cloud_, hole.loop).size() == 1) {
+      whole.push_back(hole.loop);  // a whole contour no patch touched on this side
       continue;
     }
+    open.push_back(hole.loop);
+    openPatches.push_back(hole.patches);
+  }
+  const std::size_t holesFound = open.size();
+  std::vector<std::size_t> traced;
+  for (const auto& loop : open) traced.push_back(loop.size());
+  joinWholeContours(open, whole);  // whole contours go into the hole they face, or are capped
+
+  for (std::size_t h = 0; h < open.size(); ++h) {
+    const std::vector<PointId>& loop = open[h];
     Job job;
     job.slice = k;
-    job.loop = hole.loop;
-    for (const auto& r : runs)
-      job.widthMm = std::max(job.widthMm, distanceMm(cloud_, r.front(), r.back()));
-    job.node = hole.patches.empty() ? kRootNode : result_.patchLeaf[hole.patches.front()];
-    for (int p : hole.patches) job.node = commonAncestor(tree_, job.node, result_.patchLeaf[p]);
-    for (std::size_t i = 0; i < 2 && i < hole.patches.size(); ++i) job.patches[i] = hole.patches[i];
-    if (job.widthMm > options_.maxGapMm && job.node != kRootNode) {
-      job.node = kRootNode;
-      ++result_.counts.deferredGaps;
+    job.loop = loop;
+    const bool fromWhole = h >= holesFound;  // two whole contours facing: a ring
+    if (fromWhole) job.kind = SewKind::Ring;
+    const std::vector<int> none;
+    const std::vector<int>& patches = fromWhole ? none : openPatches[h];
+    if (fromWhole) {
+      job.node = tree_.leafOf(loop[0]);
+      for (PointId v : loop) job.node = commonAncestor(tree_, job.node, tree_.leafOf(v));
+    } else {
+      job.node = patches.empty() ? kRootNode : result_.patchLeaf[patches.front()];
+      for (int p : patches) job.node = commonAncestor(tree_, job.node, result_.patchLeaf[p]);
+      if (loop.size() > traced[h])  // a keyhole took in a whole contour: its cones too
+        for (PointId v : loop) job.node = commonAncestor(tree_, job.node, tree_.leafOf(v));
+    }
+    for (std::size_t i = 0; i < 2 && i < patches.size(); ++i)
+      job.patches[i] = patches[static_cast<std::size_t>(i)];
+    if (!fromWhole) {
+      for (const auto& r : sliceRuns(cloud_, loop))
+        job.widthMm = std::max(job.widthMm, distanceMm(cloud_, r.front(), r.back()));
+      if (job.widthMm > options_.maxGapMm && job.node != kRootNode) {
+        job.node = kRootNode;
+        ++result_.counts.deferredGaps;
+      }
     }
     jobs_[job.node].push_back(std::move(job));
   }
-
-  // Whole contours no patch touched on this side: a ring where exactly one whole contour faces
-  // it across the slice pair, a cap otherwise.
-  std::vector<int> partnerOfLower(wholeLower.size(), -1);
-  std::vector<int> partners(wholeUpper.size(), 0);
-  std::vector<int> lowerPartners(wholeLower.size(), 0);
-  for (std::size_t a = 0; a < wholeLower.size(); ++a)
-    for (std::size_t b = 0; b < wholeUpper.size(); ++b)
-      if (overlap(cloud_, wholeLower[a]->loop, wholeUpper[b]->loop)) {
-        ++lowerPartners[a];
-        ++partners[b];
-        partnerOfLower[a] = static_cast<int>(b);
-      }
-  std::vector<bool> upperRinged(wholeUpper.size(), false);
-  for (std::size_t a = 0; a < wholeLower.size(); ++a) {
-    const int b = partnerOfLower[a];
-    if (lowerPartners[a] == 1 && partners[static_cast<std::size_t>(b)] == 1) {
-      Job job;
-      job.kind = SewKind::Ring;
-      job.slice = k;
-      // Cut both loops at their closest pair of points.
-      double best = std::numeric_limits<double>::infinity();
-      PointId pa = 0, pb = 0;
-      for (PointId u : wholeLower[a]->loop)
-        for (PointId v : wholeUpper[static_cast<std::size_t>(b)]->loop)
-          if (const double d = distanceMm(cloud_, u, v); d < best) {
-            best = d;
-            pa = u;
-            pb = v;
-          }
-      job.loop = contourFrom(cloud_, pa);
-      job.upper = contourFrom(cloud_, pb);
-      job.node = tree_.leafOf(pa);
-      for (PointId v : job.loop) job.node = commonAncestor(tree_, job.node, tree_.leafOf(v));
-      for (PointId v : job.upper) job.node = commonAncestor(tree_, job.node, tree_.leafOf(v));
-      jobs_[job.node].push_back(std::move(job));
-      upperRinged[static_cast<std::size_t>(b)] = true;
-    } else {
-      caps_.push_back({SewKind::Cap, kRootNode, 0.0, k, wholeLower[a]->loop, {}, {-1, -1}});
-    }
-  }
-  for (std::size_t b = 0; b < wholeUpper.size(); ++b)
-    if (!upperRinged[b])
-      caps_.push_back({SewKind::Cap, kRootNode, 0.0, k + 1, wholeUpper[b]->loop, {}, {-1, -1}});
 }
 
 bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
@@ -551,7 +536,7 @@ void Sewer::runJob(const Job& job) {
   std::vector<Triangle> tris;
   std::vector<std::vector<PointId>> polylines;
   SewKind kind = job.kind;
-  if (job.kind == SewKind::Seam) {
+  if (job.kind == SewKind::Seam || job.kind == SewKind::Ring) {
     bool branched = false;
     strict_ = true;
     bool filled = fillHole(job.loop, job.slice, tris, polylines, branched);
@@ -567,24 +552,6 @@ void Sewer::runJob(const Job& job) {
       return;
     }
     if (branched) kind = SewKind::Branch;
-  } else if (job.kind == SewKind::Ring) {
-    if (exists(job.loop.front(), job.upper.front())) {
-      ++result_.counts.rejectedFills;
-      return;
-    }
-    std::vector<PointId> lower = job.loop, upper = job.upper;
-    lower.push_back(lower.front());
-    upper.push_back(upper.front());
-    auto existsFn = [this](PointId a, PointId b) { return exists(a, b); };
-    auto tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells,
-                            slabCost(job.slice, lower, upper, false));
-    if (!tiles) tiles = tileChains(cloud_, lower, upper, existsFn, options_.maxOptimalStripCells);
-    if (!tiles || !guard_.tryAdd(*tiles)) {
-      ++result_.counts.rejectedFills;
-      return;
-    }
-    tris = std::move(*tiles);
-    polylines = {job.loop, job.upper};
   } else {  // Cap
     auto tiles = earClip(cloud_, job.loop);
     if (!tiles || !guard_.tryAdd(*tiles)) {
@@ -655,6 +622,209 @@ void Sewer::runFallback() {
   }
 }
 
+void Sewer::dropTriangles(const std::vector<char>& drop) {
+  TriangleSoup kept;
+  std::vector<std::size_t> firstKept(result_.steps.size() + 1, 0);
+  std::size_t at = 0;
+  for (std::size_t s = 0; s < result_.steps.size(); ++s) {
+    SewStep& step = result_.steps[s];
+    const std::size_t begin = kept.size();
+    for (; at < step.end; ++at) {
+      if (drop[at]) {
+        guard_.remove(std::span<const Triangle>(&result_.soup.triangles[at], 1));
+        --result_.counts.trianglesByKind[static_cast<std::size_t>(step.kind)];
+        ++result_.counts.repairedTriangles;
+        continue;
+      }
+      kept.add(result_.soup.triangles[at], result_.soup.cone[at], result_.soup.step[at]);
+    }
+    step.begin = begin;
+    step.end = kept.size();
+  }
+  result_.soup = std::move(kept);
+  rebuildSlabIndex();
+}
+
+void Sewer::rebuildSlabIndex() {
+  slabIndex_.clear();
+  for (std::size_t t = 0; t < result_.soup.size(); ++t) registerTriangle(t);
+}
+
+void Sewer::joinWholeContours(std::vector<std::vector<PointId>>& open,
+                              std::vector<std::vector<PointId>>& whole) {
+  // A whole contour with no triangle on this side lies under the region it must be sewn to: a
+  // hole that faces it, or whole contours of the other slice. Each is joined to its partner by
+  // a keyhole (a bridge walked both ways, at the closest pair of points), the way a polygon
+  // with holes is made simple; the joined loop is then tiled like any hole, saddles included.
+  // Whole contours facing nothing are capped.
+  auto keyhole = [&](std::vector<PointId>& loop, const std::vector<PointId>& contour) {
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t at = 0, from = 0;
+    // The bridge is a rung (its ends on the two slices) where the loop has points on the other
+    // slice: a chord on the contour's own slice would be walked twice by one chain.
+    const int own = cloud_[contour[0]].slice;
+    bool rung = false;
+    for (PointId v : loop) rung = rung || cloud_[v].slice != own;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      for (std::size_t j = 0; j < contour.size(); ++j)
+        if (const double d = distanceMm(cloud_, loop[i], contour[j]);
+            d < best && (!rung || cloud_[loop[i]].slice != own)) {
+          best = d;
+          at = i;
+          from = j;
+        }
+    std::vector<PointId> inserted;
+    for (std::size_t j = 0; j <= contour.size(); ++j)
+      inserted.push_back(contour[(from + j) % contour.size()]);
+    inserted.push_back(loop[at]);
+    loop.insert(loop.begin() + static_cast<long>(at) + 1, inserted.begin(), inserted.end());
+  };
+  auto sliceOf = [&](const std::vector<PointId>& loop) { return cloud_[loop[0]].slice; };
+  // First the plain rings: a whole contour facing exactly one whole contour that faces only it.
+  {
+    std::vector<std::vector<std::size_t>> facing(whole.size());
+    for (std::size_t a = 0; a < whole.size(); ++a)
+      for (std::size_t b = 0; b < whole.size(); ++b)
+        if (sliceOf(whole[a]) != sliceOf(whole[b]) && overlap(cloud_, whole[a], whole[b]))
+          facing[a].push_back(b);
+    std::vector<char> joined(whole.size(), 0);
+    std::vector<std::vector<PointId>> rest;
+    for (std::size_t a = 0; a < whole.size(); ++a) {
+      if (joined[a] || facing[a].size() != 1) continue;
+      const std::size_t b = facing[a][0];
+      if (joined[b] || facing[b].size() != 1) continue;
+      std::vector<PointId> loop = whole[b];
+      keyhole(loop, whole[a]);
+      open.push_back(std::move(loop));
+      joined[a] = joined[b] = 1;
+    }
+    for (std::size_t a = 0; a < whole.size(); ++a)
+      if (!joined[a]) rest.push_back(std::move(whole[a]));
+    whole = std::move(rest);
+  }
+  bool changed = true;
+  while (changed && !whole.empty()) {
+    changed = false;
+    for (std::size_t w = 0; w < whole.size() && !changed; ++w) {
+      for (std::vector<PointId>& loop : open)
+        if (overlap(cloud_, whole[w], loop)) {
+          keyhole(loop, whole[w]);
+          whole.erase(whole.begin() + static_cast<long>(w));
+          changed = true;
+          break;
+        }
+      if (changed) break;
+      for (std::size_t u = 0; u < whole.size(); ++u)
+        if (sliceOf(whole[u]) != sliceOf(whole[w]) && overlap(cloud_, whole[w], whole[u])) {
+          std::vector<PointId> loop = whole[u];
+          keyhole(loop, whole[w]);
+          open.push_back(std::move(loop));
+          whole.erase(whole.begin() + static_cast<long>(std::max(u, w)));
+          whole.erase(whole.begin() + static_cast<long>(std::min(u, w)));
+          changed = true;
+          break;
+        }
+    }
+  }
+  for (const std::vector<PointId>& contour : whole)
+    caps_.push_back({SewKind::Cap, kRootNode, 0.0, sliceOf(contour), contour, {-1, -1}});
+}
+
+bool Sewer::repairRound(int round) {
+  // Found on the whole soup, exactly, as the validators will: crossing pairs and vertices whose
+  // triangles form more than one fan. Either defect sits in one or two slice pairs; the fix is
+  // to take out the slice-pair triangles involved, with their neighbours in the same pair (one
+  // ring more each round, so a stubborn spot gets more room), and re-tile the holes this opens
+  // with the seam rules, which refuse crossings. A pinched vertex loses every slice-pair
+  // triangle around it, so the re-traced hole passes it once and the new fill gives it one fan.
+  // Flat triangles (caps) stay: their partners are taken out instead.
+  const std::vector<Triangle>& tris = result_.soup.triangles;
+  auto sliceRange = [&](const Triangle& t) {
+    return std::pair(std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice}),
+                     std::max({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice}));
+  };
+  std::vector<char> drop(tris.size(), 0);
+  std::size_t defects = 0;
+  for (const auto& [a, b] : selfIntersectingPairs(positions_, tris)) {
+    ++defects;
+    for (std::size_t t : {a, b})
+      if (const auto [lo, hi] = sliceRange(tris[t]); hi > lo) drop[t] = 1;
+  }
+  const std::vector<PointId> pinched = nonManifoldVertices(tris);
+  defects += pinched.size();
+  if (defects == 0) return true;
+  ++result_.counts.repairRounds;
+  {
+    std::unordered_set<PointId> pin(pinched.begin(), pinched.end());
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const auto [lo, hi] = sliceRange(tris[t]);
+      if (hi > lo && (pin.count(tris[t][0]) || pin.count(tris[t][1]) || pin.count(tris[t][2])))
+        drop[t] = 1;
+    }
+  }
+  // Grow through shared vertices, within the slice pair.
+  std::unordered_map<PointId, std::vector<std::size_t>> around;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    if (const auto [lo, hi] = sliceRange(tris[t]); hi > lo)
+      for (PointId v : tris[t]) around[v].push_back(t);
+  for (int ring = 0; ring <= round; ++ring) {
+    std::vector<char> grown = drop;
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      if (!drop[t]) continue;
+      const int lo = sliceRange(tris[t]).first;
+      for (PointId v : tris[t])
+        for (std::size_t u : around[v])
+          if (sliceRange(tris[u]).first == lo) grown[u] = 1;
+    }
+    drop = std::move(grown);
+  }
+  std::set<int> slabs;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    if (drop[t]) {
+      const auto [lo, hi] = sliceRange(tris[t]);
+      for (int k = lo; k < hi; ++k) slabs.insert(k);
+    }
+  dropTriangles(drop);
+
+  static const std::vector<std::uint32_t> kNone;
+  for (int k : slabs) {
+    std::vector<Triangle> slab;
+    if (auto it = slabIndex_.find(k); it != slabIndex_.end())
+      for (std::size_t u : it->second) {
+        const auto [lo, hi] = sliceRange(result_.soup.triangles[u]);
+        if (lo == k && hi == k + 1) slab.push_back(result_.soup.triangles[u]);
+      }
+    const std::vector<int> owners(slab.size(), -1);
+    auto lo = contoursBySlice_.find(k), hi = contoursBySlice_.find(k + 1);
+    const std::vector<SlabHole> holes =
+        findSlabHoles(cloud_, k, lo == contoursBySlice_.end() ? kNone : lo->second,
+                      hi == contoursBySlice_.end() ? kNone : hi->second, slab, owners);
+    std::vector<std::vector<PointId>> open, whole;
+    for (const SlabHole& hole : holes) {
+      if (!hole.closed || hole.loop.size() < 2) continue;
+      if (sliceRuns(cloud_, hole.loop).size() >= 2) {
+        open.push_back(hole.loop);
+        continue;
+      }
+      // A whole contour closed on this side by a cap already (its half-edges are in use) is
+      // not a hole of this slice pair.
+      const PointId a = hole.loop[0], b = hole.loop[1 % hole.loop.size()];
+      if (!guard_.has(a, b)) whole.push_back(hole.loop);
+    }
+    joinWholeContours(open, whole);
+    for (const std::vector<PointId>& loop : open) {
+      Job job;
+      job.slice = k;
+      job.loop = loop;
+      runJob(job);
+    }
+  }
+  for (const Job& cap : caps_) runJob(cap);
+  caps_.clear();
+  if (options_.fallback) runFallback();
+  return false;
+}
+
 void Sewer::addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int slice,
                     const std::vector<Triangle>& triangles,
                     std::vector<std::vector<PointId>> polylines, double widthMm) {
@@ -681,7 +851,7 @@ void Sewer::addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int s
 SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
   collectPatches(patchesPerLeaf);
 
-  std::map<int, std::vector<std::uint32_t>> contoursBySlice;
+  std::map<int, std::vector<std::uint32_t>>& contoursBySlice = contoursBySlice_;
   for (std::uint32_t c = 0; c < cloud_.contourCount(); ++c)
     if (cloud_.contourStart[c + 1] > cloud_.contourStart[c])
       contoursBySlice[cloud_[cloud_.contourStart[c]].slice].push_back(c);
@@ -708,6 +878,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
     if (capsPerContour[cloud_[cap.loop[0]].contour] > 1) continue;
     caps.push_back(std::move(cap));
   }
+  caps_.clear();
   for (const auto& [c, n] : capsPerContour)
     if (n > 1) ++result_.counts.flatContours;
 
@@ -732,6 +903,12 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
   if (options_.fillCaps)
     for (const Job& cap : caps) runJob(cap);
   if (options_.fallback) runFallback();
+  bool clean = options_.repairRounds == 0;
+  for (int round = 0; round < options_.repairRounds && !clean; ++round) clean = repairRound(round);
+  if (!clean) {
+    result_.counts.unrepaired = selfIntersectingPairs(positions_, result_.soup.triangles).size() +
+                                countNonManifoldVertices(result_.soup.triangles);
+  }
 
   if (isMirrored(cloud_.frame))
     for (Triangle& t : result_.soup.triangles) t = flipped(t);

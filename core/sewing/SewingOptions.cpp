@@ -16,6 +16,9 @@ void validate(const SewingOptions& options) {
                      std::to_string(options.maxFallbackLoopVertices));
   if (options.maxOptimalStripCells < 1)
     throw InputError("sewing: maxOptimalStripCells must be at least 1");
+  if (options.repairRounds < 0 || options.repairRounds > 100)
+    throw InputError("sewing: repairRounds must be between 0 and 100, got " +
+                     std::to_string(options.repairRounds));
 }
 
 }  // namespace fm

@@ -25,6 +25,11 @@ struct SewingOptions {
   /// n * m is at most this; longer strips use the paper's greedy one-to-one rule. Cells, >= 1.
   std::size_t maxOptimalStripCells = 4'000'000;
 
+  /// Rounds of the final repair: triangles that cross another or meet at a pinched vertex are
+  /// taken out with their slice-pair neighbours (one ring more each round) and their holes
+  /// re-tiled crossing-aware. 0 turns the repair off. Rounds, >= 0.
+  int repairRounds = 6;
+
   bool operator==(const SewingOptions&) const = default;
 };
 

@@ -61,6 +61,10 @@ struct SewingCounts {
                                            ///< they cross another patch triangle of their slice
                                            ///< pair or share a half-edge with one (with their
                                            ///< strip neighbours); the seams re-tile their holes
+  std::size_t repairRounds = 0;            ///< rounds of the final repair that found defects
+  std::size_t repairedTriangles = 0;       ///< triangles the repair took out (crossing or around a
+                                           ///< pinched vertex, with their neighbours) and re-tiled
+  std::size_t unrepaired = 0;              ///< crossing pairs + pinched vertices left after repair
   std::size_t flatContours = 0;            ///< contours with no partner on either side (left out: a
                                            ///< single-slice sliver bounds no volume)
 

@@ -3,6 +3,7 @@
 #include "core/mesh/Validate.h"
 #include "core/sewing/MeshFragment.h"
 #include "tests/sewing/ContourStacks.h"
+#include "tests/sewing/StepLog.h"
 
 #include <gtest/gtest.h>
 
@@ -69,27 +70,7 @@ TEST_P(MeshFragmentStacks, StepLogReplaysAndUndoes) {
   MeshingOptions options;
   options.tree.maxLeafPoints = 250;
   const SewingResult result = meshFragment(stack.cloud, options).sewing;
-  const TriangleSoup& soup = result.soup;
-  ASSERT_EQ(soup.size(), soup.step.size());
-  ASSERT_EQ(soup.size(), soup.cone.size());
-  // Apply in order.
-  TriangleSoup replay;
-  for (std::size_t s = 0; s < result.steps.size(); ++s) {
-    const SewStep& step = result.steps[s];
-    ASSERT_EQ(replay.size(), step.begin) << "step " << s << " does not start where the last ended";
-    for (std::size_t t = step.begin; t < step.end; ++t) {
-      EXPECT_EQ(static_cast<int>(s), soup.step[t]);
-      EXPECT_EQ(static_cast<int>(step.node), soup.cone[t]);
-      replay.add(soup.triangles[t], soup.cone[t], soup.step[t]);
-    }
-  }
-  EXPECT_EQ(soup.triangles, replay.triangles);
-  // Undo in reverse.
-  for (auto it = result.steps.rbegin(); it != result.steps.rend(); ++it) {
-    ASSERT_EQ(it->end, replay.size());
-    replay.triangles.resize(it->begin);
-  }
-  EXPECT_TRUE(replay.triangles.empty());
+  test::expectStepLogReplays(result);
   // Caps and the fallback run at the root, after the hierarchy.
   std::size_t caps = 0;
   for (const SewStep& step : result.steps) {

@@ -5,6 +5,7 @@
 #include "core/phantom/Phantom.h"
 #include "core/sewing/MeshFragment.h"
 #include "tests/sewing/ContourStacks.h"
+#include "tests/sewing/StepLog.h"
 
 #include <gtest/gtest.h>
 
@@ -56,7 +57,8 @@ void expectEveryFragmentValid(PhantomKind kind) {
               << c.steps(SewKind::Branch) << " ring " << c.steps(SewKind::Ring) << " cap "
               << c.steps(SewKind::Cap) << ", fallback loops " << c.fallbackLoops << ", open loops "
               << c.openLoops << ", rejected " << c.rejectedFills << ", flat contours "
-              << c.flatContours << "\n";
+              << c.flatContours << ", repair rounds " << c.repairRounds << " ("
+              << c.repairedTriangles << " triangles re-tiled)\n";
     EXPECT_TRUE(r.closed) << f.name << ": " << r.boundaryEdges << " boundary edges";
     EXPECT_TRUE(r.manifold) << f.name << ": " << r.nonManifoldEdges << " edges, "
                             << r.nonManifoldVertices << " vertices";
@@ -65,6 +67,7 @@ void expectEveryFragmentValid(PhantomKind kind) {
     EXPECT_EQ(0u, r.degenerate) << f.name;
     EXPECT_EQ(0u, r.verticesOffContours) << f.name;
     EXPECT_NEAR(0.0, volumeError, 0.15) << f.name;
+    test::expectStepLogReplays(mesh.sewing);
   }
 }
 
@@ -74,28 +77,43 @@ TEST_P(PhantomSewing, EveryFragmentIsClosedManifoldOutwardAndFreeOfIntersections
   expectEveryFragmentValid(GetParam());
 }
 
-// Known gaps. Patch triangles that cross in their slice pair or reuse a half-edge are now set
-// aside before sewing and their holes re-tiled crossing-aware (SewFragment.cpp, prunePatches),
-// which takes the truth-label long bone's distal and proximal tibia and the touching radius-distal
-// to 0 self-intersections. Left: tibia-shaft (a branch fill crossing patch triangles on slice pair
-// 24, 3 non-manifold vertices where a 40-triangle patch fan meets the branch and fallback fills),
-// touching radius-proximal (a seam fill that no tiling of its hole keeps off the patch, slice
-// pairs 15-16), and the mixed tibias' one non-manifold vertex each (tibia-proximal: a 4-point
-// island contour fanned to one point; tibia-distal: a point with two patch fans whose gaps the
-// rotation key in SlabHoles.cpp pairs wrongly; a folded angular key was tried and made the long
-// bone worse). Enable these when they pass.
+// The final repair is what makes the mixed phantom's tibias valid: without it the proximal
+// tibia keeps a pinched vertex where a 4-point island contour was fanned to one point, and the
+// crossings its re-fill made; with it, the triangles around the defects are taken out and
+// re-tiled, and the step log still replays the soup.
+TEST(PhantomSewingRepair, TakesOutAndRetilesWhatTheHierarchyLeftCrossingOrPinched) {
+  PhantomOptions options;
+  options.kind = PhantomKind::Mixed;
+  options.noiseHu = 0;
+  const Phantom phantom = makePhantom(options);
+  std::size_t defectsWithout = 0, repaired = 0;
+  for (const PhantomFragment& f : phantom.fragments) {
+    const PointCloud cloud = labelCloud(phantom.truth, static_cast<std::uint16_t>(f.label));
+    MeshingOptions off;
+    off.sewing.repairRounds = 0;
+    const MeshReport before = validate(cloud, meshFragment(cloud, off).sewing.soup);
+    defectsWithout += before.selfIntersections + before.nonManifoldVertices;
+    const FragmentMesh mesh = meshFragment(cloud);
+    const MeshReport after = validate(cloud, mesh.sewing.soup);
+    EXPECT_EQ(0u, after.selfIntersections + after.nonManifoldVertices) << f.name;
+    EXPECT_EQ(0u, mesh.sewing.counts.unrepaired) << f.name;
+    EXPECT_TRUE(after.closed && after.manifold) << f.name;
+    repaired += mesh.sewing.counts.repairedTriangles;
+  }
+  EXPECT_GT(defectsWithout, 0u) << "the case no longer needs the repair: pick a harder one";
+  EXPECT_GT(repaired, 0u);
+}
+
+// Known gap: the long bone's tibia-shaft keeps crossings after the repair (a 4-point island
+// contour on slice 23 fanned from one point to the shaft's contour, closed flat on both sides,
+// and branch fills around slices 35-37). Enable when it passes.
 TEST(PhantomSewingKnownGaps, DISABLED_LongBone) {
   expectEveryFragmentValid(PhantomKind::LongBone);
 }
-TEST(PhantomSewingKnownGaps, DISABLED_Touching) {
-  expectEveryFragmentValid(PhantomKind::Touching);
-}
-TEST(PhantomSewingKnownGaps, DISABLED_Mixed) {
-  expectEveryFragmentValid(PhantomKind::Mixed);
-}
 
 INSTANTIATE_TEST_SUITE_P(Kinds, PhantomSewing,
-                         ::testing::Values(PhantomKind::Patella, PhantomKind::Condyle),
+                         ::testing::Values(PhantomKind::Patella, PhantomKind::Condyle,
+                                           PhantomKind::Touching, PhantomKind::Mixed),
                          [](const auto& p) { return std::string(toString(p.param)); });
 
 }  // namespace
