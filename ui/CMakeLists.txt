@@ -17,6 +17,7 @@ fragmesh_add_library(ui
     MeshExport.cpp
     MeshView.cpp
     SceneData.cpp
+    SeriesChooser.cpp
     SliceView.cpp
     SurfaceFormat.cpp
     TuningPanel.cpp

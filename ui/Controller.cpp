@@ -24,9 +24,9 @@ Controller::~Controller() {
   }
 }
 
-void Controller::open(const QString& input, const QString& labels) {
+void Controller::open(const QString& input, const QString& labels, const QString& series) {
   debounce_.stop();
-  request(Job{std::make_pair(input, labels)});
+  request(Job{Input{input, labels, series}});
 }
 
 void Controller::setParameter(const std::string& key, double value) {
@@ -83,8 +83,8 @@ void Controller::startNext() {
   jobOpened_ = job.open.has_value();
   jobSucceeded_ = jobCancelled_ = jobStudySet_ = false;
   jobError_.clear();
-  previousInput_ = {document_.input(), document_.labelsPath()};
-  if (job.open) document_.setInputNames(job.open->first, job.open->second);
+  previousInput_ = {document_.input(), document_.labelsPath(), document_.seriesUid()};
+  if (job.open) document_.setInputNames(job.open->input, job.open->labels, job.open->series);
   if (document_.input().isEmpty()) return;
   document_.beginRun();
 
@@ -95,10 +95,12 @@ void Controller::startNext() {
     try {
       if (job.open) {
         emit doc->progress(tr("loading"), 0, 0);
-        const StudySource source = openStudy(job.open->first.toStdString(), {});
+        LoadOptions load;
+        if (!job.open->series.isEmpty()) load.seriesUid = job.open->series.toStdString();
+        const StudySource source = openStudy(job.open->input.toStdString(), load);
         LabelImage::Pointer labels;
-        if (!job.open->second.isEmpty())
-          labels = loadLabelMap(job.open->second.toStdString(), source.study.ct.GetPointer());
+        if (!job.open->labels.isEmpty())
+          labels = loadLabelMap(job.open->labels.toStdString(), source.study.ct.GetPointer());
         pipeline.setStudy(source.study, labels);
         jobStudySet_ = true;
       }
@@ -125,7 +127,7 @@ void Controller::finished() {
   const QString input = document_.input();
   // A study that could not be read leaves the previous one open.
   if (jobOpened_ && !jobStudySet_)
-    document_.setInputNames(previousInput_.first, previousInput_.second);
+    document_.setInputNames(previousInput_.input, previousInput_.labels, previousInput_.series);
   document_.endRun(jobSucceeded_, jobStudySet_);
   if (!jobError_.isEmpty() && !pending_) {
     const QString title = jobOpened_ ? tr("Cannot open %1").arg(input) : tr("The pipeline stopped");

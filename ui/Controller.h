@@ -28,8 +28,9 @@ class Controller : public QObject {
   Document& document() { return document_; }
 
   /// Opens @p input (a DICOM folder, a volume file or "phantom:KIND") with an optional label map,
-  /// then runs the pipeline with the current options.
-  void open(const QString& input, const QString& labels = {});
+  /// then runs the pipeline with the current options. @p series picks a DICOM folder's series by
+  /// UID (empty: the largest).
+  void open(const QString& input, const QString& labels = {}, const QString& series = {});
   /// Sets a parameter of the Parameters table by key; the re-run starts after a short pause so
   /// that dragging a spin box re-runs once, and re-runs only the stages after it.
   /// @throws InputError for an unknown key or a value out of range
@@ -50,8 +51,11 @@ class Controller : public QObject {
   void optionsChanged();
 
  private:
+  struct Input {
+    QString input, labels, series;
+  };
   struct Job {
-    std::optional<std::pair<QString, QString>> open;  ///< input and labels, when a new study
+    std::optional<Input> open;  ///< set when the job opens a new study
   };
   void request(Job job);
   void startNext();
@@ -68,7 +72,7 @@ class Controller : public QObject {
   bool jobSucceeded_ = false;
   bool jobCancelled_ = false;
   bool jobStudySet_ = false;
-  std::pair<QString, QString> previousInput_;
+  Input previousInput_;
   QString jobError_;
 };
 

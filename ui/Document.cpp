@@ -60,9 +60,10 @@ void Document::endRun(bool succeeded, bool newStudy) {
   if (succeeded) emit resultsChanged();
 }
 
-void Document::setInputNames(const QString& input, const QString& labels) {
+void Document::setInputNames(const QString& input, const QString& labels, const QString& series) {
   input_ = input;
   labelsPath_ = labels;
+  seriesUid_ = series;
 }
 
 }  // namespace fm::ui

@@ -36,6 +36,8 @@ class Document : public QObject {
   /// The input as the user gave it (a path or "phantom:KIND") and the label map, if any.
   const QString& input() const { return input_; }
   const QString& labelsPath() const { return labelsPath_; }
+  /// The DICOM series asked for (empty: the folder's largest, or not a DICOM folder).
+  const QString& seriesUid() const { return seriesUid_; }
 
   const std::vector<PieceStyle>& styles() const { return styles_; }
   const PieceStyle& style(std::size_t piece) const { return styles_[piece]; }
@@ -48,7 +50,7 @@ class Document : public QObject {
   // Called by the Controller only.
   void beginRun();
   void endRun(bool succeeded, bool newStudy);
-  void setInputNames(const QString& input, const QString& labels);
+  void setInputNames(const QString& input, const QString& labels, const QString& series);
 
  signals:
   void busyChanged(bool busy);
@@ -69,6 +71,7 @@ class Document : public QObject {
   bool hasResults_ = false;
   QString input_;
   QString labelsPath_;
+  QString seriesUid_;
   std::vector<PieceStyle> styles_;
   int currentPiece_ = -1;
 };

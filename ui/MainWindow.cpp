@@ -7,6 +7,7 @@
 #include "ui/LayerPanel.h"
 #include "ui/MeshExport.h"
 #include "ui/MeshView.h"
+#include "ui/SeriesChooser.h"
 #include "ui/SliceView.h"
 #include "ui/TuningPanel.h"
 #include "ui/VtkWidget.h"
@@ -19,6 +20,7 @@
 #include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -199,14 +201,34 @@ AboutDialog* MainWindow::showAbout() {
 
 void MainWindow::openDicomFolder() {
   const QString folder = QFileDialog::getExistingDirectory(this, tr("Open DICOM folder"));
-  if (folder.isEmpty()) return;
-  controller_->open(folder);
+  if (!folder.isEmpty()) openPath(folder);
+}
+
+bool MainWindow::openPath(const QString& path, const QString& labels) {
+  QString series;
+  if (QFileInfo(path).isDir()) {
+    std::vector<DicomSeries> all;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    try {
+      all = listDicomSeries(path.toStdString());
+    } catch (const std::exception&) {
+      // Not a usable DICOM folder: the load says why, in the same words as the CLI.
+    }
+    QApplication::restoreOverrideCursor();
+    if (all.size() > 1) {
+      SeriesChooser chooser(path, std::move(all), this);
+      if (chooser.exec() != QDialog::Accepted || chooser.chosenUid().isEmpty()) return false;
+      series = chooser.chosenUid();
+    }
+  }
+  controller_->open(path, labels, series);
+  return true;
 }
 
 void MainWindow::openVolumeFile() {
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open CT volume"), {}, tr("CT volumes (*.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd)"));
-  if (!path.isEmpty()) controller_->open(path);
+  if (!path.isEmpty()) openPath(path);
 }
 
 void MainWindow::openLabelMap() {
@@ -217,7 +239,7 @@ void MainWindow::openLabelMap() {
   }
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open label map"), {}, tr("Label maps (*.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd)"));
-  if (!path.isEmpty()) controller_->open(document_.input(), path);
+  if (!path.isEmpty()) controller_->open(document_.input(), path, document_.seriesUid());
 }
 
 void MainWindow::exportMeshes() {
@@ -289,6 +311,12 @@ void MainWindow::updateStudyInfo() {
                      .arg(spacing[2], 0, 'f', 3)
                      .arg(double(lo), 0, 'f', 0)
                      .arg(double(hi), 0, 'f', 0);
+  if (p.study().allSeries.size() > 1)
+    text += tr("<br>series %1 of %2: %3 (%4)")
+                .arg(QString::fromStdString(p.study().seriesUid).toHtmlEscaped())
+                .arg(p.study().allSeries.size())
+                .arg(QString::fromStdString(p.study().seriesDescription).toHtmlEscaped())
+                .arg(p.study().ct->GetLargestPossibleRegion().GetSize()[2]);
   if (!p.study().note.empty())
     text += "<br><i>" + QString::fromStdString(p.study().note).toHtmlEscaped() + "</i>";
   text += tr("<br>%1 pieces meshed").arg(p.pieces().size());
@@ -311,6 +339,7 @@ void MainWindow::saveWorkspaceTo(const std::filesystem::path& path) {
   Workspace w;
   w.input = document_.input().toStdString();
   w.labels = document_.labelsPath().toStdString();
+  w.series = document_.seriesUid().toStdString();
   w.options = controller_->options();
   vtkCamera* camera = meshView_->vtkWidget()->renderer()->GetActiveCamera();
   CameraState c;
@@ -342,7 +371,8 @@ void MainWindow::loadWorkspaceFrom(const std::filesystem::path& path) {
     if (it != w.layers.end()) meshView_->setLayerVisible(Layer(i), it->second);
   }
   controller_->setOptions(w.options);
-  controller_->open(QString::fromStdString(w.input), QString::fromStdString(w.labels));
+  controller_->open(QString::fromStdString(w.input), QString::fromStdString(w.labels),
+                    QString::fromStdString(w.series));
   // The camera and cone level apply once the results are drawn.
   auto connection = std::make_shared<QMetaObject::Connection>();
   *connection = connect(&document_, &Document::resultsChanged, this, [this, w, connection] {

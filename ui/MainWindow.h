@@ -38,6 +38,9 @@ class MainWindow : public QMainWindow {
 
   /// Saves a screenshot of the patella-style tour: one PNG per mode into @p folder.
   void saveModeScreenshots(const std::filesystem::path& folder);
+  /// Opens a study the way File ▸ Open does: a DICOM folder with several series asks which one
+  /// (SeriesChooser). Returns false when the user cancelled the choice.
+  bool openPath(const QString& path, const QString& labels = {});
   void saveWorkspaceTo(const std::filesystem::path& path);
   void loadWorkspaceFrom(const std::filesystem::path& path);
 

@@ -20,6 +20,7 @@ void saveWorkspace(const Workspace& w, const std::filesystem::path& path) {
             {"version", 1},
             {"input", w.input},
             {"labels", w.labels},
+            {"series", w.series},
             {"options", options},
             {"layers", w.layers},
             {"cone_level", w.coneLevel}};
@@ -48,6 +49,7 @@ Workspace loadWorkspace(const std::filesystem::path& path) {
   try {
     w.input = j.value("input", "");
     w.labels = j.value("labels", "");
+    w.series = j.value("series", "");
     const json options = j.value("options", json::object());
     for (const auto& [key, value] : options.items()) {
       const Parameter* p = findParameter(key);

@@ -20,6 +20,7 @@ struct CameraState {
 struct Workspace {
   std::string input;   ///< path or "phantom:KIND"
   std::string labels;  ///< label map path, may be empty
+  std::string series;  ///< DICOM series UID, empty for the folder's largest (or not DICOM)
   PipelineOptions options;
   std::optional<CameraState> camera;
   std::map<std::string, bool> layers;  ///< layer name → shown

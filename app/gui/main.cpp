@@ -1,4 +1,4 @@
-// fragmesh: the viewer. fragmesh [PATH] [--labels FILE] [--screenshots DIR]
+// fragmesh: the viewer. fragmesh [PATH] [--labels FILE] [--series UID] [--screenshots DIR]
 // PATH is a DICOM folder, a volume file or phantom:KIND. --screenshots saves one PNG per view mode
 // of PATH into DIR and quits (the docs' screenshots are made this way).
 #include "app/cli/Version.h"
@@ -26,9 +26,11 @@ int main(int argc, char** argv) {
   parser.addVersionOption();
   parser.addPositionalArgument("PATH", "DICOM folder, volume file or phantom:KIND", "[PATH]");
   QCommandLineOption labels("labels", "Fragment label map on the study's grid.", "FILE");
+  QCommandLineOption series("series", "The DICOM series to load (default: the largest).", "UID");
   QCommandLineOption screenshots("screenshots", "Save one PNG per view mode into DIR, then quit.",
                                  "DIR");
   parser.addOption(labels);
+  parser.addOption(series);
   parser.addOption(screenshots);
   parser.process(app);
 
@@ -37,7 +39,8 @@ int main(int argc, char** argv) {
     window.setVersionText(QString::fromStdString(fm::versionText("fragmesh")));
     window.show();
     const QStringList args = parser.positionalArguments();
-    if (!args.isEmpty()) window.controller().open(args.first(), parser.value(labels));
+    if (!args.isEmpty())
+      window.controller().open(args.first(), parser.value(labels), parser.value(series));
     if (parser.isSet(screenshots)) {
       if (args.isEmpty()) {
         std::fprintf(stderr, "fragmesh: --screenshots needs a PATH\n");

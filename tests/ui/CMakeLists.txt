@@ -1,7 +1,7 @@
 # Viewer tests (QTest), run under X: each one through run-with-display.sh, which starts Xvfb when
 # DISPLAY is unset (scripts/test.sh also wraps ctest in xvfb-run).
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(test_ui ViewerTest.cpp ImageCompare.cpp)
+add_executable(test_ui ViewerTest.cpp DicomFolder.cpp ImageCompare.cpp)
 target_link_libraries(test_ui PRIVATE fragmesh::ui fragmesh_gui_version Qt6::Test)
 target_compile_definitions(test_ui PRIVATE
   FRAGMESH_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
@@ -12,7 +12,8 @@ fragmesh_configure_target(test_ui)
 vtk_module_autoinit(TARGETS test_ui MODULES ${VTK_LIBRARIES})
 
 set(ui_tests openPatella sewingReplayEnd sewingThresholdReRunsOnlySewing pickIsolatesCone
-  badInputKeepsResults runKeepsGuiResponsive workspaceRoundTrip exportAll imageSlices imageConesLevel1 imagePatches imageMesh aboutShowsVersions)
+  badInputKeepsResults runKeepsGuiResponsive workspaceRoundTrip exportAll imageSlices imageConesLevel1 imagePatches imageMesh aboutShowsVersions
+  seriesChooserDefaultsToLargest dicomFolderChoosesSeries)
 foreach(t ${ui_tests})
   add_test(NAME ui.${t}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh $<TARGET_FILE:test_ui> ${t})

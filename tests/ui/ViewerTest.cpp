@@ -1,5 +1,6 @@
 // The viewer on the patella phantom: the fragment list, the sewing replay, stage-wise re-runs,
 // picking and isolation, workspace and export, and image regressions of four view modes.
+#include "DicomFolder.h"
 #include "ImageCompare.h"
 
 #include "app/cli/Version.h"
@@ -12,6 +13,7 @@
 #include "ui/MainWindow.h"
 #include "ui/MeshExport.h"
 #include "ui/MeshView.h"
+#include "ui/SeriesChooser.h"
 #include "ui/SliceView.h"
 #include "ui/SurfaceFormat.h"
 #include "ui/VtkWidget.h"
@@ -26,17 +28,40 @@
 #include <QTimer>
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 using namespace fm;
 using namespace fm::ui;
 using fm::ui::test::checkAgainstBaseline;
+using fm::ui::test::writeDicomSeries;
 
 class ViewerTest : public QObject {
   Q_OBJECT
 
  private:
   std::unique_ptr<MainWindow> window_;
+
+  /// Calls @p answer on the modal dialog of type @p D as soon as it shows (a nested event loop).
+  template <class D>
+  void whenModal(std::function<void(D&)> answer) {
+    auto* poll = new QTimer(this);
+    connect(poll, &QTimer::timeout, this, [poll, answer] {
+      if (auto* dialog = qobject_cast<D*>(QApplication::activeModalWidget())) {
+        poll->deleteLater();
+        poll->stop();
+        answer(*dialog);
+      }
+    });
+    poll->start(20);
+  }
+
+  /// Opens the patella phantom again (after a test that opened something else).
+  void reopenPatella() {
+    window_->controller().open("phantom:patella");
+    QVERIFY(window_->controller().waitForIdle());
+    QVERIFY(window_->document().hasResults());
+  }
 
   const FragmentMesher& piece0() { return *window_->document().pipeline().pieces().at(0); }
 
@@ -260,6 +285,66 @@ class ViewerTest : public QObject {
     about->grab().save(FRAGMESH_TEST_BINARY_DIR "/about.png");  // to look at, not compared
     about->close();
     QTRY_VERIFY(about.isNull());  // deleted on close
+  }
+
+  void seriesChooserDefaultsToLargest() {
+    const std::vector<DicomSeries> series = {
+        {"1.2.3.1", "scout", "CT", std::vector<std::string>(2)},
+        {"1.2.3.2", "bone 1 mm", "CT", std::vector<std::string>(40)},
+        {"1.2.3.3", "dose report", "SR", std::vector<std::string>(1)}};
+    SeriesChooser chooser("/study", series);
+    QCOMPARE(chooser.table()->rowCount(), 3);
+    QCOMPARE(chooser.table()->item(0, SeriesChooser::Description)->text(), QString("scout"));
+    QCOMPARE(chooser.table()->item(1, SeriesChooser::Slices)->text(), QString("40"));
+    QCOMPARE(chooser.table()->item(2, SeriesChooser::Modality)->text(), QString("SR"));
+    QCOMPARE(chooser.largestRow(), 1);
+    QCOMPARE(chooser.chosenUid(), QString("1.2.3.2"));
+    chooser.selectRow(2);
+    QCOMPARE(chooser.chosenUid(), QString("1.2.3.3"));
+  }
+
+  void dicomFolderChoosesSeries() {
+    QTemporaryDir dir;
+    const std::filesystem::path folder = dir.path().toStdString();
+    const QString thin = "1.2.826.0.1.3680043.2.1125.10", thick = "1.2.826.0.1.3680043.2.1125.20";
+    writeDicomSeries(folder, thin.toStdString(), "thin", 8, 40);
+    writeDicomSeries(folder, thick.toStdString(), "thick", 5, 32);
+
+    // The largest series is offered first; the user picks the other one.
+    QString offered;
+    int rows = 0;
+    whenModal<SeriesChooser>([&](SeriesChooser& chooser) {
+      rows = chooser.table()->rowCount();
+      offered = chooser.chosenUid();
+      chooser.grab().save(FRAGMESH_TEST_BINARY_DIR "/series-chooser.png");  // to look at
+      for (int row = 0; row < rows; ++row)
+        if (chooser.table()->item(row, SeriesChooser::Uid)->text().startsWith(thick))
+          chooser.selectRow(row);
+      chooser.accept();
+    });
+    QVERIFY(window_->openPath(dir.path()));
+    QVERIFY(window_->controller().waitForIdle());
+    // GDCM names a series by its UID followed by details of its geometry.
+    QCOMPARE(rows, 2);
+    QVERIFY2(offered.startsWith(thin), qPrintable(offered));
+    const Study& study = window_->document().pipeline().study();
+    QVERIFY(QString::fromStdString(study.seriesUid).startsWith(thick));
+    QCOMPARE(study.allSeries.size(), std::size_t(2));
+    QCOMPARE(int(study.ct->GetLargestPossibleRegion().GetSize()[2]), 5);
+    QCOMPARE(window_->document().seriesUid().toStdString(), study.seriesUid);
+
+    // The default answer loads the largest; cancelling keeps what is open.
+    whenModal<SeriesChooser>([](SeriesChooser& chooser) { chooser.accept(); });
+    QVERIFY(window_->openPath(dir.path()));
+    QVERIFY(window_->controller().waitForIdle());
+    QVERIFY(
+        QString::fromStdString(window_->document().pipeline().study().seriesUid).startsWith(thin));
+    QCOMPARE(
+        int(window_->document().pipeline().study().ct->GetLargestPossibleRegion().GetSize()[2]), 8);
+    whenModal<SeriesChooser>([](SeriesChooser& chooser) { chooser.reject(); });
+    QVERIFY(!window_->openPath(dir.path()));
+    QVERIFY(window_->document().seriesUid().startsWith(thin));
+    reopenPatella();
   }
 };
 
