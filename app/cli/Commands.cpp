@@ -179,7 +179,7 @@ void addSegmentCommand(CLI::App& app) {
     printFragments(l.fragments);
     json report = {{"source", flags->input},
                    {"threshold_hu", options.segmentation.thresholdHu},
-                   {"separation_mm", options.segmentation.separationMm}};
+                   {"separation_contact", options.segmentation.separationContact}};
     for (const auto& f : l.fragments)
       report["fragments"].push_back(
           {{"label", f.label}, {"voxels", f.voxels}, {"volume_mm3", f.volumeMm3}});

@@ -6,6 +6,6 @@ find_package(ITK REQUIRED COMPONENTS
   ITKMathematicalMorphology ITKPath ITKImageGrid ITKImageIntensity)
 fragmesh_add_library(imaging
   SOURCES ContourExtraction.cpp DicomSeriesReader.cpp FragmentSeparation.cpp GridConversion.cpp
-          ImageIO.cpp ImageWrite.cpp MemoryGuard.cpp Segmentation.cpp
+          ImageIO.cpp ImageWrite.cpp MemoryGuard.cpp RegionMerge.cpp Segmentation.cpp
   LINKS fragmesh::geometry ${ITK_LIBRARIES})
 target_include_directories(fragmesh_imaging SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})

@@ -9,9 +9,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <climits>
 #include <cmath>
+#include <iterator>
 #include <map>
+#include <thread>
 
 namespace fm {
 namespace {
@@ -155,51 +158,88 @@ std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOption
   return result;
 }
 
+namespace {
+
+/// The outer and inner contours of one slice of a piece.
+struct SliceContours {
+  std::vector<Contour> outer, inner;
+};
+
+SliceContours contoursOfSlice(const PieceMask& piece, std::size_t k, Slice& slice,
+                              const GridFrame& frame, const ContourOptions& options) {
+  const auto size = piece.mask->GetLargestPossibleRegion().GetSize();
+  const std::size_t plane = size[0] * size[1];
+  const std::uint8_t* src = piece.mask->GetBufferPointer() + k * plane;
+  std::copy(src, src + plane, slice.GetBufferPointer());
+  slice.Modified();
+  const int sliceIndex = static_cast<int>(k + piece.offset[2]);
+  std::vector<Contour> contours;
+  for (std::vector<Vec2>& loop : marchingSquares(slice)) {
+    Contour c;
+    c.slice = sliceIndex;
+    if (signedArea(loop) < 0) std::reverse(loop.begin(), loop.end());
+    for (const Vec2& v : loop) {
+      const Vec2 g(v.x() + double(piece.offset[0]), v.y() + double(piece.offset[1]));
+      c.grid.push_back(g);
+      c.points.push_back(frame.toPhysical(g.x(), g.y(), sliceIndex));
+    }
+    contours.push_back(std::move(c));
+  }
+  SliceContours out;
+  for (Contour& c : keepOuterContours(std::move(contours), &out.inner))
+    out.outer.push_back(options.simplifyToleranceMm > 0
+                            ? simplifyContour(c, options.simplifyToleranceMm)
+                            : std::move(c));
+  return out;
+}
+
+}  // namespace
+
 FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame,
-                                 const ContourOptions& options) {
+                                 const ContourOptions& options, int threads) {
   FragmentContours fragment;
   fragment.label = piece.label;
   fragment.piece = piece.piece;
   fragment.voxels = piece.voxels;
   fragment.frame = frame;
   const auto size = piece.mask->GetLargestPossibleRegion().GetSize();
-  auto slice = Slice::New();
-  Slice::SizeType sliceSize{{size[0], size[1]}};
-  slice->SetRegions(sliceSize);
-  slice->Allocate();
   const std::size_t plane = size[0] * size[1];
+  std::vector<std::size_t> slices;
   for (std::size_t k = 0; k < size[2]; ++k) {
     const std::uint8_t* src = piece.mask->GetBufferPointer() + k * plane;
-    if (std::find(src, src + plane, 1) == src + plane) continue;
-    std::copy(src, src + plane, slice->GetBufferPointer());
-    slice->Modified();
-    const int sliceIndex = static_cast<int>(k + piece.offset[2]);
-    std::vector<Contour> contours;
-    for (std::vector<Vec2>& loop : marchingSquares(*slice)) {
-      Contour c;
-      c.slice = sliceIndex;
-      if (signedArea(loop) < 0) std::reverse(loop.begin(), loop.end());
-      for (const Vec2& v : loop) {
-        const Vec2 g(v.x() + double(piece.offset[0]), v.y() + double(piece.offset[1]));
-        c.grid.push_back(g);
-        c.points.push_back(frame.toPhysical(g.x(), g.y(), sliceIndex));
-      }
-      contours.push_back(std::move(c));
-    }
-    for (Contour& c : keepOuterContours(std::move(contours), &fragment.inner))
-      fragment.contours.push_back(options.simplifyToleranceMm > 0
-                                      ? simplifyContour(c, options.simplifyToleranceMm)
-                                      : std::move(c));
+    if (std::find(src, src + plane, 1) != src + plane) slices.push_back(k);
+  }
+  // Slices are independent: each worker takes the next one and writes its own result, and the
+  // results are joined in slice order, so the output is the serial one whatever the schedule.
+  std::vector<SliceContours> results(slices.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    auto slice = Slice::New();
+    slice->SetRegions(Slice::SizeType{{size[0], size[1]}});
+    slice->Allocate();
+    for (std::size_t s = next++; s < slices.size(); s = next++)
+      results[s] = contoursOfSlice(piece, slices[s], *slice, frame, options);
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers =
+      std::min<std::size_t>(threads > 0 ? std::size_t(threads) : cores, slices.size());
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (SliceContours& r : results) {
+    std::move(r.outer.begin(), r.outer.end(), std::back_inserter(fragment.contours));
+    std::move(r.inner.begin(), r.inner.end(), std::back_inserter(fragment.inner));
   }
   return fragment;
 }
 
 std::vector<FragmentContours> extractContours(const LabelImage& labels,
-                                              const ContourOptions& options) {
+                                              const ContourOptions& options, int threads) {
   const GridFrame frame = gridFrameOf(labels);
   std::vector<FragmentContours> result;
   for (const PieceMask& piece : labelPieces(labels, options))
-    result.push_back(contoursOfPiece(piece, frame, options));
+    result.push_back(contoursOfPiece(piece, frame, options, threads));
   return result;
 }
 

@@ -38,15 +38,18 @@ struct PieceMask {
 std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOptions& options);
 
 /// The outer contours of one piece (see extractContours) in the label map's frame @p frame.
+/// Slices are contoured in parallel on @p threads threads (0 = every core, 1 = the calling
+/// thread only); the result does not depend on the thread count.
 FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame,
-                                 const ContourOptions& options);
+                                 const ContourOptions& options, int threads = 0);
 
 /// Extracts, for each label and each of its connected pieces (26-connected), the outer contours
 /// of every slice (k = constant) through the ITK marching-squares filter at level 0.5. Contours
 /// are closed, counter-clockwise in (i, j), and nested ones are removed by the Feito–Torres
 /// inclusion test (kept in FragmentContours::inner for display). Ordered by label, then piece.
+/// Each piece's slices run on @p threads threads (0 = every core), as in contoursOfPiece.
 std::vector<FragmentContours> extractContours(const LabelImage& labels,
-                                              const ContourOptions& options);
+                                              const ContourOptions& options, int threads = 0);
 
 /// Keeps the contours of one slice that lie inside no other contour of it; the others are
 /// returned in @p inner. Contours must not cross (true of marching squares).

@@ -9,7 +9,11 @@
 #include <itkRegionOfInterestImageFilter.h>
 #include <itkSliceBySliceImageFilter.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <set>
+#include <tuple>
 #include <sstream>
 
 namespace fm {
@@ -148,8 +152,8 @@ Segmentation segmentFragments(const HuImage& ct, const SegmentationOptions& opti
   MaskImage::Pointer mask = boneMask(*roi->GetOutput(), options);
 
   LabelImage::Pointer cropped;
-  if (options.separationMm > 0) {
-    cropped = separateFragments(*mask, options.separationMm);
+  if (options.separationContact > 0) {
+    cropped = separateFragments(*mask, options.separationContact);
   } else {
     auto components = itk::ConnectedComponentImageFilter<MaskImage, LabelImage>::New();
     components->SetInput(mask);
@@ -203,15 +207,26 @@ std::vector<DiceMatch> compareWithTruth(const LabelImage& labels, const LabelIma
     if (a[i] && t[i]) ++overlap[{t[i], a[i]}];
   }
   const double vv = voxelVolume(truth);
-  std::vector<DiceMatch> out;
-  for (const auto& [tl, tc] : truthCount) {
-    DiceMatch m{tl, 0, 0.0, tc * vv};
-    std::int64_t best = 0;
-    for (const auto& [key, c] : overlap)
-      if (key.first == tl && c > best) best = c, m.matchedLabel = key.second;
-    if (m.matchedLabel) m.dice = 2.0 * best / double(tc + autoCount[m.matchedLabel]);
-    out.push_back(m);
+  // Candidate pairs by decreasing Dice (ties by label, so the matching is deterministic).
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (const auto& [key, c] : overlap)
+    pairs.emplace_back(2.0 * c / double(truthCount[key.first] + autoCount[key.second]), key.first,
+                       key.second);
+  std::sort(pairs.begin(), pairs.end(), [](const auto& x, const auto& y) {
+    return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) > std::get<0>(y) : x < y;
+  });
+  std::map<int, DiceMatch> byTruth;
+  for (const auto& [tl, tc] : truthCount) byTruth[tl] = DiceMatch{tl, 0, 0.0, tc * vv};
+  std::set<int> taken;
+  for (const auto& [dice, tl, al] : pairs) {
+    DiceMatch& m = byTruth[tl];
+    if (m.matchedLabel || taken.count(al)) continue;
+    m.matchedLabel = al;
+    m.dice = dice;
+    taken.insert(al);
   }
+  std::vector<DiceMatch> out;
+  for (const auto& [tl, m] : byTruth) out.push_back(m);
   return out;
 }
 

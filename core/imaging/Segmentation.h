@@ -18,10 +18,17 @@ struct SegmentationOptions {
   /// Fill holes slice by slice (marrow and porous trabecular pockets enclosed by cortex): the
   /// method keeps outer contours only, and a filled slice gives the same outer contour faster.
   bool fillHolesPerSlice = true;
-  /// Fragment separation depth (mm): two bone regions joined by a neck are separated when each is
-  /// at least this much thicker (in distance-to-surface) than the neck between them. Seeds are
-  /// the h-maxima of the distance map with h = this; 0 turns separation off (plain components).
-  double separationMm = 0.0;
+  /// Fragment separation: the smallest contact ratio at which two touching parts of the bone
+  /// are one fragment (dimensionless, see contactRatio()). The bone is over-segmented by a
+  /// watershed of its distance map, and neighbouring regions merge back, most touching first,
+  /// while their shared boundary area is at least this times (smaller volume)^(2/3). A fracture
+  /// fragment resting on its neighbour, or a joint, touches through a small patch; a watershed cut
+  /// through one bone runs across its whole section. On the two pelves of ../shared/data (at
+  /// 100 HU) the joints touch at ratios below 0.05, the fracture fragments at up to 0.57, and the
+  /// cuts inside one bone are at 0.7 and up: every value from 0.6 to 0.7 separates all fragments
+  /// of both. 0 turns separation off (plain connected components). A bone with a true neck
+  /// narrower than this (a femoral head on a thin neck) is split too.
+  double separationContact = 0.65;
   /// Fragments smaller than this (mm³) are merged into the fragment they touch most, or dropped
   /// when they touch none (bone dust, noise).
   double minFragmentMm3 = 500.0;
@@ -47,7 +54,10 @@ Segmentation segmentFragments(const HuImage& ct, const SegmentationOptions& opti
 /// The sizes of the labels of a label map (label 0 excluded), largest first.
 std::vector<FragmentInfo> labelSizes(const LabelImage& labels);
 
-/// Dice overlap of each ground-truth label with the automatic label that overlaps it most.
+/// Dice overlap of each ground-truth label with the automatic label matched to it. Matching is
+/// one to one: the (truth, automatic) pairs are taken by decreasing Dice, and a label already
+/// taken on either side is skipped, so one automatic fragment is never claimed by two truth
+/// labels (a truth label left without one has matchedLabel 0 and Dice 0).
 struct DiceMatch {
   int truthLabel = 0;
   int matchedLabel = 0;  ///< 0 when nothing overlaps

@@ -21,12 +21,13 @@ const std::array kParameters = {
               Stage::Segmentation, K::Flag, 0, 1, 1,
               [](const PipelineOptions& o) { return double(o.segmentation.fillHolesPerSlice); },
               [](PipelineOptions& o, double v) { o.segmentation.fillHolesPerSlice = v != 0; }},
-    Parameter{"segmentation.separation_mm", "separation", "Fragment separation", "mm",
-              "split bone fused along fracture lines where a neck is this much thinner than the "
-              "parts it joins (distance-map watershed); 0 = connected components only",
-              Stage::Segmentation, K::Real, 0, 30, 0.5,
-              [](const PipelineOptions& o) { return o.segmentation.separationMm; },
-              [](PipelineOptions& o, double v) { o.segmentation.separationMm = v; }},
+    Parameter{"segmentation.separation_contact", "separation", "Fragment separation", "",
+              "split bone fused along fracture lines and joints: touching parts stay one fragment "
+              "only where their shared boundary is at least this times (smaller volume)^(2/3); "
+              "higher splits more; 0 = connected components only",
+              Stage::Segmentation, K::Real, 0, 3, 0.05,
+              [](const PipelineOptions& o) { return o.segmentation.separationContact; },
+              [](PipelineOptions& o, double v) { o.segmentation.separationContact = v; }},
     Parameter{"segmentation.min_fragment_mm3", "min-fragment", "Smallest fragment", "mm³",
               "smaller fragments merge into the one they touch most, or are dropped",
               Stage::Segmentation, K::Real, 0, 1e7, 100,

@@ -1,7 +1,9 @@
 #include "core/imaging/ContourExtraction.h"
 
 #include "LabelMaps.h"
+#include "SameContours.h"
 #include "core/geometry/InclusionTest.h"
+#include "core/phantom/Phantom.h"
 
 #include <gtest/gtest.h>
 
@@ -138,6 +140,25 @@ TEST(ContourExtraction, SimplificationKeepsASubsetOfThePoints) {
   const auto& kept = simple[0].contours[0].grid;
   EXPECT_LT(kept.size(), full.size());
   for (const Vec2& g : kept) EXPECT_NE(std::find(full.begin(), full.end(), g), full.end());
+}
+
+TEST(ContourExtraction, ParallelSlicesGiveTheSerialContours) {
+  PhantomOptions o;
+  o.kind = PhantomKind::Mixed;
+  o.size = {96, 96, 48};
+  o.spacingMm = Vec3(0.9, 0.9, 1.6);
+  const auto labels = toItkImage(makePhantom(o).truth);
+  ContourOptions options;
+  options.minPieceVoxels = 1;  // specks too: pieces with a single slice
+  const auto serial = extractContours(*labels, options, 1);
+  ASSERT_GE(serial.size(), 4u);
+  for (int threads : {2, 3, 8, 0}) {
+    SCOPED_TRACE(threads);
+    test::expectSameContours(extractContours(*labels, options, threads), serial);
+  }
+  options.simplifyToleranceMm = 0.5;
+  test::expectSameContours(extractContours(*labels, options, 2),
+                           extractContours(*labels, options, 1));
 }
 
 }  // namespace

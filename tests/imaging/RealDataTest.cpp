@@ -5,9 +5,16 @@
 #include "core/imaging/ImageIO.h"
 #include "core/imaging/Segmentation.h"
 
+#include "SameContours.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <thread>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -90,27 +97,73 @@ TEST(RealData, PelvisContoursAreOuterAndOnPixelEdgeMidpoints) {
   RecordProperty("contour_pairs_checked", static_cast<int>(pairs));
 }
 
-/// Automatic fragments against the ground truth (no labels given). The right hip is apart from the
-/// rest and must be found; the fused sacrum / left hip / left fragment are the hard case: their
-/// Dice is measured and printed, with a floor that catches regressions.
-TEST(RealData, PelvisAutomaticFragmentsAgainstTruth) {
-  REQUIRE_DATA("pelvis-fracture");
-  const Study s = loadStudy(dataDir() / "pelvis-fracture/001_ct.nii.gz");
+/// Mean Dice of the automatic fragments of one pelvis against its ground truth (one to one),
+/// printed per truth label; @p worst receives the lowest Dice.
+double pelvisDice(const std::string& pelvis, const SegmentationOptions& options, double& worst) {
+  const Study s = loadStudy(dataDir() / ("pelvis-fracture/" + pelvis + "_ct.nii.gz"));
   const auto truth =
-      loadLabelMap(dataDir() / "pelvis-fracture/001_labels.nii.gz", s.ct.GetPointer());
-  const Segmentation seg = segmentFragments(*s.ct, {});
+      loadLabelMap(dataDir() / ("pelvis-fracture/" + pelvis + "_labels.nii.gz"), s.ct.GetPointer());
+  const Segmentation seg = segmentFragments(*s.ct, options);
   double sum = 0;
+  worst = 1;
   const auto matches = compareWithTruth(*seg.labels, *truth);
   for (const DiceMatch& m : matches) {
-    std::printf("truth %2d -> %2d  %7.1f cm3  Dice %.4f\n", m.truthLabel, m.matchedLabel,
-                m.truthMm3 / 1000, m.dice);
+    std::printf("%s at %.0f HU, contact %.2f: truth %2d -> %2d  %7.1f cm3  Dice %.4f\n",
+                pelvis.c_str(), options.thresholdHu, options.separationContact, m.truthLabel,
+                m.matchedLabel, m.truthMm3 / 1000, m.dice);
     sum += m.dice;
-    if (m.truthLabel == 21) {
-      EXPECT_GT(m.dice, 0.97);
-    }
+    worst = std::min(worst, m.dice);
   }
-  std::printf("mean Dice %.4f\n", sum / matches.size());
-  EXPECT_GT(sum / matches.size(), 0.5);
+  std::printf("%s mean Dice %.4f over %zu fragments\n", pelvis.c_str(), sum / matches.size(),
+              seg.fragments.size());
+  return sum / matches.size();
+}
+
+/// Automatic fragments against the ground truth (no labels given). The sacrum, the hips and the
+/// fracture fragments that a threshold fuses along the joints and fracture lines are separated
+/// by the default contact ratio. These CTs are masked to bone and their trabecular bone is thin
+/// (median 190-300 HU), so 100 HU keeps it: there both pelves reach Dice 0.96+ per fragment
+/// (measured 0.987 and 0.990 mean). A separation regression drops a fragment to 0 or 0.4.
+TEST(RealData, PelvisAutomaticFragmentsAgainstTruth) {
+  REQUIRE_DATA("pelvis-fracture");
+  SegmentationOptions o;
+  o.thresholdHu = 100;
+  for (const char* pelvis : {"001", "002"}) {
+    double worst = 0;
+    EXPECT_GT(pelvisDice(pelvis, o, worst), 0.98) << pelvis;
+    EXPECT_GT(worst, 0.95) << pelvis;
+  }
+}
+
+/// At the default 200 HU half of pelvis 001's trabecular bone is lost before separation (the best
+/// merge of its over-segmentation reaches 0.82): 002 still separates, 001 keeps its left hip and
+/// its fracture fragment fused (measured mean 0.61 and 0.98).
+TEST(RealData, PelvisAutomaticFragmentsAtTheDefaultThreshold) {
+  REQUIRE_DATA("pelvis-fracture");
+  double worst = 0;
+  EXPECT_GT(pelvisDice("001", {}, worst), 0.58);
+  EXPECT_GT(pelvisDice("002", {}, worst), 0.97);
+  EXPECT_GT(worst, 0.9);
+}
+
+/// Contour extraction with its slices on every core gives the serial contours bit for bit.
+TEST(RealData, PelvisParallelContoursAreTheSerialOnes) {
+  REQUIRE_DATA("pelvis-fracture");
+  const Study s = loadStudy(dataDir() / "pelvis-fracture/001_ct.nii.gz");
+  const auto labels =
+      loadLabelMap(dataDir() / "pelvis-fracture/001_labels.nii.gz", s.ct.GetPointer());
+  auto timed = [&](int threads, double& seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    auto contours = extractContours(*labels, {}, threads);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return contours;
+  };
+  double serialSeconds = 0, parallelSeconds = 0;
+  const auto serial = timed(1, serialSeconds);
+  const auto parallel = timed(0, parallelSeconds);
+  std::printf("pelvis 001 contours: serial %.2f s, %u threads %.2f s\n", serialSeconds,
+              std::thread::hardware_concurrency(), parallelSeconds);
+  test::expectSameContours(parallel, serial);
 }
 
 }  // namespace
