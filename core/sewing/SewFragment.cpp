@@ -160,6 +160,7 @@ class Sewer {
   std::unordered_map<int, std::vector<std::size_t>> slabIndex_;  ///< soup triangles per pair
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
+  std::size_t bridgesTried_ = 6;   ///< bridges a saddle tries, closest first (more in repairs)
 };
 
 bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
@@ -476,7 +477,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       bridges.emplace_back(d, i, j);
     }
   // The closest bridges first; the first whose two strips cross nothing wins.
-  constexpr std::size_t kBridgesTried = 6;
+  const std::size_t kBridgesTried = bridgesTried_;
   std::partial_sort(bridges.begin(),
                     bridges.begin() + static_cast<long>(std::min(kBridgesTried, bridges.size())),
                     bridges.end());
@@ -745,11 +746,25 @@ bool Sewer::repairRound(int round) {
   };
   std::vector<char> drop(tris.size(), 0);
   std::size_t defects = 0;
+  std::set<int> flatSteps;
   for (const auto& [a, b] : selfIntersectingPairs(positions_, tris)) {
     ++defects;
-    for (std::size_t t : {a, b})
-      if (const auto [lo, hi] = sliceRange(tris[t]); hi > lo) drop[t] = 1;
+    const bool flatA = sliceRange(tris[a]).first == sliceRange(tris[a]).second;
+    const bool flatB = sliceRange(tris[b]).first == sliceRange(tris[b]).second;
+    if (flatA && flatB) {
+      // Two flat fills over one polygon (a contour closed on both of its sides): both go, and
+      // the contour is joined to whatever faces it, or capped once.
+      flatSteps.insert(result_.soup.step[a]);
+      flatSteps.insert(result_.soup.step[b]);
+      continue;
+    }
+    if (!flatA) drop[a] = 1;
+    if (!flatB) drop[b] = 1;
   }
+  for (int step : flatSteps)
+    for (std::size_t t = result_.steps[static_cast<std::size_t>(step)].begin;
+         t < result_.steps[static_cast<std::size_t>(step)].end; ++t)
+      if (sliceRange(tris[t]).first == sliceRange(tris[t]).second) drop[t] = 1;
   const std::vector<PointId> pinched = nonManifoldVertices(tris);
   defects += pinched.size();
   if (defects == 0) return true;
@@ -783,8 +798,13 @@ bool Sewer::repairRound(int round) {
     if (drop[t]) {
       const auto [lo, hi] = sliceRange(tris[t]);
       for (int k = lo; k < hi; ++k) slabs.insert(k);
+      if (lo == hi) {  // a flat fill closes one side or the other of its slice
+        slabs.insert(lo - 1);
+        slabs.insert(lo);
+      }
     }
   dropTriangles(drop);
+  bridgesTried_ = 6 * static_cast<std::size_t>(round + 2);  // a stubborn saddle: wider search
 
   static const std::vector<std::uint32_t> kNone;
   for (int k : slabs) {
@@ -819,7 +839,14 @@ bool Sewer::repairRound(int round) {
       runJob(job);
     }
   }
-  for (const Job& cap : caps_) runJob(cap);
+  // A contour the repair would cap on both sides faces nothing on either: a flat sliver, left
+  // out as the first pass leaves such contours out.
+  std::map<std::uint32_t, int> capsPerContour;
+  for (const Job& cap : caps_) ++capsPerContour[cloud_[cap.loop[0]].contour];
+  for (const Job& cap : caps_)
+    if (capsPerContour[cloud_[cap.loop[0]].contour] == 1) runJob(cap);
+  for (const auto& [c, n] : capsPerContour)
+    if (n > 1) ++result_.counts.flatContours;
   caps_.clear();
   if (options_.fallback) runFallback();
   return false;
