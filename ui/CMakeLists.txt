@@ -16,6 +16,7 @@ fragmesh_add_library(ui
     MainWindow.cpp
     MeshExport.cpp
     MeshView.cpp
+    RecentFiles.cpp
     SceneData.cpp
     SeriesChooser.cpp
     SliceView.cpp

@@ -7,6 +7,7 @@
 #include "ui/LayerPanel.h"
 #include "ui/MeshExport.h"
 #include "ui/MeshView.h"
+#include "ui/RecentFiles.h"
 #include "ui/SeriesChooser.h"
 #include "ui/SliceView.h"
 #include "ui/TuningPanel.h"
@@ -19,6 +20,8 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -26,6 +29,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRadioButton>
@@ -113,6 +117,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(&document_, &Document::failed, this, &MainWindow::showError);
   connect(&document_, &Document::resultsChanged, this, &MainWindow::updateStudyInfo);
+  // A study counts as opened once it was read, whether or not its pipeline run succeeds.
+  connect(&document_, &Document::studyChanged, this, [this] { addRecentFile(document_.input()); });
+  setAcceptDrops(true);
   buildMenus();
   resize(1280, 800);
   resizeDocks({left, right}, {300, 280}, Qt::Horizontal);
@@ -156,6 +163,10 @@ void MainWindow::buildMenus() {
                   &MainWindow::openDicomFolder);
   file->addAction(tr("Open &volume file…"), this, &MainWindow::openVolumeFile);
   file->addAction(tr("Open &label map…"), this, &MainWindow::openLabelMap);
+  recent_ = file->addMenu(tr("Open &recent"));
+  recent_->setObjectName("recentMenu");
+  connect(recent_, &QMenu::aboutToShow, this, &MainWindow::fillRecentMenu);
+  fillRecentMenu();
   file->addSeparator();
   file->addAction(tr("&Export meshes…"), this, &MainWindow::exportMeshes);
   file->addAction(tr("Save &screenshot…"), this, &MainWindow::saveScreenshot);
@@ -202,6 +213,49 @@ AboutDialog* MainWindow::showAbout() {
 void MainWindow::openDicomFolder() {
   const QString folder = QFileDialog::getExistingDirectory(this, tr("Open DICOM folder"));
   if (!folder.isEmpty()) openPath(folder);
+}
+
+void MainWindow::fillRecentMenu() {
+  recent_->clear();
+  const QStringList files = recentFiles();
+  for (int i = 0; i < files.size(); ++i) {
+    const QFileInfo info(files[i]);
+    QAction* action = recent_->addAction(
+        QString("&%1 %2").arg((i + 1) % 10).arg(info.fileName().replace('&', "&&")), this,
+        [this, path = files[i]] { openPath(path); });
+    action->setToolTip(files[i]);
+    action->setStatusTip(files[i]);
+  }
+  recent_->setToolTipsVisible(true);
+  if (files.isEmpty()) recent_->addAction(tr("No recent studies"))->setEnabled(false);
+  recent_->addSeparator();
+  QAction* clear = recent_->addAction(tr("&Clear list"), this, [] { clearRecentFiles(); });
+  clear->setEnabled(!files.isEmpty());
+}
+
+namespace {
+
+/// The first local file or folder of a drag, or an empty string.
+QString droppedPath(const QMimeData* mime) {
+  if (!mime || !mime->hasUrls()) return {};
+  for (const QUrl& url : mime->urls())
+    if (url.isLocalFile() && QFileInfo::exists(url.toLocalFile())) return url.toLocalFile();
+  return {};
+}
+
+}  // namespace
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (!droppedPath(event->mimeData()).isEmpty()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QString path = droppedPath(event->mimeData());
+  if (path.isEmpty()) return;
+  event->acceptProposedAction();
+  // Open after the drop returns: the source application waits for the drop to finish, and a
+  // series chooser would block it.
+  QTimer::singleShot(0, this, [this, path] { openPath(path); });
 }
 
 bool MainWindow::openPath(const QString& path, const QString& labels) {

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QPushButton;
 
@@ -49,8 +50,14 @@ class MainWindow : public QMainWindow {
   /// Shows the About dialog without blocking (deleted when closed) and returns it.
   AboutDialog* showAbout();
 
+ protected:
+  /// A DICOM folder or a volume file dropped on the window opens as the study.
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
  private:
   void buildMenus();
+  void fillRecentMenu();
   QWidget* buildSlicePane();
   void openDicomFolder();
   void openVolumeFile();
@@ -70,6 +77,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_;
   QProgressBar* progress_;
   QPushButton* cancel_;
+  QMenu* recent_ = nullptr;
   QString versionText_;
 };
 

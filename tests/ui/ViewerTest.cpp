@@ -5,7 +5,9 @@
 
 #include "app/cli/Version.h"
 
+#include "core/imaging/ImageWrite.h"
 #include "core/pipeline/Parameters.h"
+#include "core/pipeline/StudySource.h"
 #include "ui/AboutDialog.h"
 #include "ui/FragmentTable.h"
 #include "ui/Isolation.h"
@@ -13,6 +15,7 @@
 #include "ui/MainWindow.h"
 #include "ui/MeshExport.h"
 #include "ui/MeshView.h"
+#include "ui/RecentFiles.h"
 #include "ui/SeriesChooser.h"
 #include "ui/SliceView.h"
 #include "ui/SurfaceFormat.h"
@@ -20,6 +23,11 @@
 #include "ui/Workspace.h"
 
 #include <QApplication>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QMenu>
+#include <QMimeData>
 #include <QPointer>
 #include <QSignalSpy>
 #include <QSlider>
@@ -346,11 +354,93 @@ class ViewerTest : public QObject {
     QVERIFY(window_->document().seriesUid().startsWith(thin));
     reopenPatella();
   }
+
+  void recentFilesOrderAndDedupe() {
+    QStringList list;
+    for (const char* p : {"/a", "/b", "/c"}) list = pushRecentFile(list, p);
+    QCOMPARE(list, QStringList({"/c", "/b", "/a"}));
+    list = pushRecentFile(list, "/a");
+    QCOMPARE(list, QStringList({"/a", "/c", "/b"}));
+    // One folder, however it is spelled.
+    list = pushRecentFile(list, "/b/");
+    list = pushRecentFile(list, "/x/../c");
+    QCOMPARE(list, QStringList({"/c", "/b", "/a"}));
+    for (int i = 0; i < 12; ++i) list = pushRecentFile(list, QString("/f%1").arg(i));
+    QCOMPARE(list.size(), kMaxRecentFiles);
+    QCOMPARE(list.front(), QString("/f11"));
+    QCOMPARE(list.back(), QString("/f2"));
+
+    // The stored list: most recent first, phantoms not recorded, missing studies dropped.
+    clearRecentFiles();
+    QTemporaryDir dir;
+    const QString one = dir.filePath("one.nii.gz"), two = dir.filePath("two.nrrd");
+    for (const QString& f : {one, two}) {
+      QFile file(f);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+    }
+    addRecentFile(one);
+    addRecentFile("phantom:patella");
+    addRecentFile(two);
+    addRecentFile(one);
+    QCOMPARE(recentFiles(), QStringList({one, two}));
+    QVERIFY(QFile::remove(one));
+    QCOMPARE(recentFiles(), QStringList({two}));
+    addRecentFile(dir.path());
+    QCOMPARE(recentFiles(), QStringList({dir.path(), two}));
+    clearRecentFiles();
+    QVERIFY(recentFiles().isEmpty());
+  }
+
+  void dropOpensStudy() {
+    QTemporaryDir dir;
+    const QString volume = dir.filePath("patella.nii.gz");
+    writeImage(*openStudy("phantom:patella", {}).study.ct, volume.toStdString());
+    clearRecentFiles();
+
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(volume)});
+    const QPoint at = window_->rect().center();
+    QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_.get(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_.get(), &drop);
+    QVERIFY(drop.isAccepted());
+    QTRY_COMPARE(window_->document().input(), volume);
+    QVERIFY(window_->controller().waitForIdle());
+    QVERIFY(window_->document().hasResults());
+    QCOMPARE(window_->document().pipeline().pieces().size(), std::size_t(1));
+    QCOMPARE(recentFiles(), QStringList({volume}));
+
+    // File ▸ Open recent lists it, and choosing it opens it again.
+    auto* recent = window_->findChild<QMenu*>("recentMenu");
+    QVERIFY(recent);
+    emit recent->aboutToShow();
+    QCOMPARE(recent->actions().front()->toolTip(), volume);
+    reopenPatella();
+    recent->actions().front()->trigger();
+    QVERIFY(window_->controller().waitForIdle());
+    QCOMPARE(window_->document().input(), volume);
+
+    // Something that is not a local file is refused at the door.
+    QMimeData text;
+    text.setText("phantom:patella");
+    QDragEnterEvent refused(at, Qt::CopyAction, &text, Qt::LeftButton, Qt::NoModifier);
+    refused.setAccepted(false);
+    QApplication::sendEvent(window_.get(), &refused);
+    QVERIFY(!refused.isAccepted());
+    reopenPatella();
+  }
 };
 
 int main(int argc, char** argv) {
+  // Settings (recent files) and autosaves go to a folder of the test's own, never the user's.
+  QTemporaryDir home;
+  qputenv("XDG_CONFIG_HOME", QFile::encodeName(home.filePath("config")));
+  qputenv("XDG_DATA_HOME", QFile::encodeName(home.filePath("data")));
   setDefaultSurfaceFormat();
   QApplication app(argc, argv);
+  QApplication::setApplicationName("FragMesh");
   ViewerTest test;
   return QTest::qExec(&test, argc, argv);
 }
