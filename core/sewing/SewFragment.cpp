@@ -161,6 +161,8 @@ class Sewer {
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
   std::size_t bridgesTried_ = 6;   ///< bridges a saddle tries, closest first (more in repairs)
+  const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
+  std::optional<SewingResult> best_;  ///< the repair's least defective soup (counts.unrepaired)
 };
 
 bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
@@ -180,6 +182,9 @@ bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
     for (std::size_t b = a + 1; b < tris.size(); ++b)
       if (ba.intersects(box(tris[b])) && trianglesIntersect(positions_, tris[a], tris[b]))
         return true;
+    if (pending_)
+      for (const Triangle& tp : *pending_)
+        if (ba.intersects(box(tp)) && trianglesIntersect(positions_, tris[a], tp)) return true;
   }
   return false;
 }
@@ -352,6 +357,9 @@ std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const Po
       const Triangle& tu = result_.soup.triangles[u];
       if (const Eigen::AlignedBox3d b = box(tu); b.intersects(reach)) near.emplace_back(b, tu);
     }
+  if (pending_)  // the strips this fill made already (the other side of a saddle's bridge)
+    for (const Triangle& tp : *pending_)
+      if (const Eigen::AlignedBox3d b = box(tp); b.intersects(reach)) near.emplace_back(b, tp);
   // Far above any strip's area (mm^2): one crossing fewer always wins.
   constexpr double kCrossingCost = 1e9;
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -540,6 +548,7 @@ void Sewer::runJob(const Job& job) {
   if (job.kind == SewKind::Seam || job.kind == SewKind::Ring) {
     bool branched = false;
     strict_ = true;
+    pending_ = &tris;
     bool filled = fillHole(job.loop, job.slice, tris, polylines, branched);
     if (!filled) {
       // No crossing-free tiling: close the gap anyway (a hole is worse), and count it.
@@ -548,6 +557,7 @@ void Sewer::runJob(const Job& job) {
       polylines.clear();
       filled = fillHole(job.loop, job.slice, tris, polylines, branched);
     }
+    pending_ = nullptr;
     if (!filled) {
       ++result_.counts.rejectedFills;
       return;
@@ -768,6 +778,10 @@ bool Sewer::repairRound(int round) {
   const std::vector<PointId> pinched = nonManifoldVertices(tris);
   defects += pinched.size();
   if (defects == 0) return true;
+  if (!best_ || defects < best_->counts.unrepaired) {
+    best_ = result_;  // the least defective soup so far, kept should later rounds do worse
+    best_->counts.unrepaired = defects;
+  }
   ++result_.counts.repairRounds;
   {
     std::unordered_set<PointId> pin(pinched.begin(), pinched.end());
@@ -931,10 +945,24 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
     for (const Job& cap : caps) runJob(cap);
   if (options_.fallback) runFallback();
   bool clean = options_.repairRounds == 0;
-  for (int round = 0; round < options_.repairRounds && !clean; ++round) clean = repairRound(round);
+  std::size_t stalled = 0, bestSeen = std::numeric_limits<std::size_t>::max();
+  for (int round = 0; round < options_.repairRounds && !clean && stalled < 2; ++round) {
+    clean = repairRound(round);
+    // Two rounds without a new best: the remaining defects are not the kind more room fixes.
+    if (best_ && best_->counts.unrepaired < bestSeen) {
+      bestSeen = best_->counts.unrepaired;
+      stalled = 0;
+    } else {
+      ++stalled;
+    }
+  }
   if (!clean) {
     result_.counts.unrepaired = selfIntersectingPairs(positions_, result_.soup.triangles).size() +
                                 countNonManifoldVertices(result_.soup.triangles);
+    if (result_.counts.unrepaired == 0)
+      clean = true;
+    else if (best_ && best_->counts.unrepaired < result_.counts.unrepaired)
+      result_ = std::move(*best_);
   }
 
   if (isMirrored(cloud_.frame))

@@ -104,16 +104,10 @@ TEST(PhantomSewingRepair, TakesOutAndRetilesWhatTheHierarchyLeftCrossingOrPinche
   EXPECT_GT(repaired, 0u);
 }
 
-// Known gap: the long bone's tibia-shaft keeps crossings after the repair (a 4-point island
-// contour on slice 23 fanned from one point to the shaft's contour, closed flat on both sides,
-// and branch fills around slices 35-37). Enable when it passes.
-TEST(PhantomSewingKnownGaps, DISABLED_LongBone) {
-  expectEveryFragmentValid(PhantomKind::LongBone);
-}
-
 INSTANTIATE_TEST_SUITE_P(Kinds, PhantomSewing,
                          ::testing::Values(PhantomKind::Patella, PhantomKind::Condyle,
-                                           PhantomKind::Touching, PhantomKind::Mixed),
+                                           PhantomKind::Touching, PhantomKind::Mixed,
+                                           PhantomKind::LongBone),
                          [](const auto& p) { return std::string(toString(p.param)); });
 
 }  // namespace
