@@ -89,6 +89,18 @@ std::size_t SliceView::shownContours() const {
   return n;
 }
 
+std::vector<std::pair<int, std::vector<PlaneCrossing>>> SliceView::shownCrossings() const {
+  std::vector<std::pair<int, std::vector<PlaneCrossing>>> out;
+  if (axis_ == SliceAxis::Axial || !showContours_) return out;
+  const CutPlane plane = axis_ == SliceAxis::Coronal ? CutPlane::Coronal : CutPlane::Sagittal;
+  for (const PieceContours& p : contours_) {
+    const bool known = std::size_t(p.piece) < document_.styles().size();
+    if (known && !document_.style(std::size_t(p.piece)).visible) continue;
+    out.emplace_back(p.piece, planeCrossings(p.outer, plane, double(slice_)));
+  }
+  return out;
+}
+
 QImage SliceView::sliceImage() const {
   const auto size = ct_->GetLargestPossibleRegion().GetSize();
   const int nx = int(size[0]), ny = int(size[1]), nz = int(size[2]);
@@ -152,7 +164,8 @@ void SliceView::paintEvent(QPaintEvent*) {
                                        .arg(sliceCount() - 1)
                                        .arg(wl_.window)
                                        .arg(wl_.level));
-  if (axis_ != SliceAxis::Axial || !showContours_) return;
+  if (!showContours_) return;
+  if (axis_ != SliceAxis::Axial) return paintCrossings(painter, target, su * zoom, sv * zoom);
 
   // Contour grid positions are continuous voxel indices: voxel centre i maps to (i + 0.5) pixels.
   auto toScreen = [&](const Vec2& g) {
@@ -185,6 +198,36 @@ void SliceView::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(QColor(255, 60, 200), 1.5, Qt::DashLine));
     for (const Contour& c : p.inner)
       if (c.slice == slice_) drawContour(c);
+  }
+}
+
+void SliceView::paintCrossings(QPainter& painter, const QRectF& target, double du,
+                               double dv) const {
+  const int nz = int(ct_->GetLargestPossibleRegion().GetSize()[2]);
+  // Each crossing stands for its slice's contour, which covers one slice thickness: a vertical
+  // tick of that height (a dot when slices are thin on screen), centred on the slice.
+  const double tick = std::max(0.0, 0.8 * dv - 3);
+  auto drawAll = [&](const std::vector<PlaneCrossing>& crossings) {
+    for (const PlaneCrossing& c : crossings) {
+      const QPointF centre(target.left() + (c.u + 0.5) * du,
+                           target.top() + (nz - 1 - c.slice + 0.5) * dv);
+      painter.drawLine(centre - QPointF(0, tick / 2), centre + QPointF(0, tick / 2));
+    }
+  };
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  const CutPlane plane = axis_ == SliceAxis::Coronal ? CutPlane::Coronal : CutPlane::Sagittal;
+  for (const auto& [piece, crossings] : shownCrossings()) {
+    const bool known = std::size_t(piece) < document_.styles().size();
+    const QColor color = known ? document_.style(std::size_t(piece)).color : QColor(255, 200, 0);
+    for (const QPen& pen : {QPen(QColor(0, 0, 0, 200), 5, Qt::SolidLine, Qt::RoundCap),
+                            QPen(color.lighter(130), 3, Qt::SolidLine, Qt::RoundCap)}) {
+      painter.setPen(pen);
+      drawAll(crossings);
+    }
+    if (!showInner_) continue;
+    painter.setPen(QPen(QColor(255, 60, 200), 2.5, Qt::SolidLine, Qt::RoundCap));
+    for (const PieceContours& p : contours_)
+      if (p.piece == piece) drawAll(planeCrossings(p.inner, plane, double(slice_)));
   }
 }
 

@@ -1,15 +1,22 @@
 #pragma once
 /// @file SliceView.h
-/// One CT slice (axial, coronal or sagittal) with a window/level, and on axial slices the outer
-/// contours of that slice in each fragment's colour, the removed inner contours on demand. Drawn
-/// with QPainter: a slice is a 2D image, and this keeps it exact and cheap.
+/// One CT slice (axial, coronal or sagittal) with a window/level, and the outer contours in each
+/// fragment's colour, the removed inner contours on demand: on axial slices the contours of that
+/// slice, on coronal and sagittal ones the points where every axial contour crosses the view's
+/// plane (ContourCrossings.h). Drawn with QPainter: a slice is a 2D image, and this keeps it exact
+/// and cheap.
 #include "core/geometry/Contours.h"
 #include "core/imaging/ImageTypes.h"
+#include "ui/ContourCrossings.h"
 #include "ui/Document.h"
 
 #include <QWidget>
 
+#include <utility>
+
 #include <vector>
+
+class QPainter;
 
 namespace fm::ui {
 
@@ -40,6 +47,9 @@ class SliceView : public QWidget {
   void setShowInner(bool show);
   /// Outer contours drawn on the current slice (tests).
   std::size_t shownContours() const;
+  /// Coronal and sagittal: the outer contours' crossings of the current slice's plane, per piece
+  /// shown, in the order drawn (tests). Empty on axial slices.
+  std::vector<std::pair<int, std::vector<PlaneCrossing>>> shownCrossings() const;
 
   QSize sizeHint() const override { return {300, 300}; }
 
@@ -59,6 +69,8 @@ class SliceView : public QWidget {
   void takeStudy();
   void takeContours();
   QImage sliceImage() const;
+  /// Coronal and sagittal contours into @p target, @p du × @p dv pixels per voxel.
+  void paintCrossings(QPainter& painter, const QRectF& target, double du, double dv) const;
 
   Document& document_;
   HuImage::Pointer ct_;  ///< shared with the study: stays valid while the worker replaces it

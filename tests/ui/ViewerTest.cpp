@@ -9,6 +9,7 @@
 #include "core/pipeline/Parameters.h"
 #include "core/pipeline/StudySource.h"
 #include "ui/AboutDialog.h"
+#include "ui/ContourCrossings.h"
 #include "ui/FragmentTable.h"
 #include "ui/Isolation.h"
 #include "ui/LayerPanel.h"
@@ -35,6 +36,7 @@
 #include <QTest>
 #include <QTimer>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -353,6 +355,73 @@ class ViewerTest : public QObject {
     QVERIFY(!window_->openPath(dir.path()));
     QVERIFY(window_->document().seriesUid().startsWith(thin));
     reopenPatella();
+  }
+
+  void planeCrossingsOnHandMadeContours() {
+    Contour triangle;
+    triangle.slice = 3;
+    triangle.grid = {Vec2(0, 0), Vec2(8, 0), Vec2(4, 8)};
+    const std::vector<Contour> contours = {triangle};
+    auto us = [&](CutPlane plane, double position) {
+      std::vector<double> out;
+      for (const PlaneCrossing& c : planeCrossings(contours, plane, position)) {
+        out.push_back(c.u);
+        if (c.slice != 3) out.push_back(-1);
+      }
+      return out;
+    };
+    QCOMPARE(us(CutPlane::Coronal, 4), std::vector<double>({6, 2}));
+    // Through the apex: the vertex on the plane crosses once.
+    QCOMPARE(us(CutPlane::Sagittal, 4), std::vector<double>({0, 8}));
+    QCOMPARE(us(CutPlane::Sagittal, 2), std::vector<double>({0, 4}));
+    // Along the bottom edge, and beside the contour: nothing crosses.
+    QCOMPARE(us(CutPlane::Coronal, 0), std::vector<double>());
+    QCOMPARE(us(CutPlane::Coronal, 9), std::vector<double>());
+  }
+
+  void coronalContoursOnMaskBoundary() {
+    SliceView& slices = window_->sliceView();
+    const PieceMask& piece = window_->document().pipeline().mask(0);
+    const auto box = piece.mask->GetLargestPossibleRegion().GetSize();
+    auto inside = [&](long i, long j, long k) {
+      const std::array<long, 3> g = {i - piece.offset[0], j - piece.offset[1], k - piece.offset[2]};
+      for (int d = 0; d < 3; ++d)
+        if (g[std::size_t(d)] < 0 || g[std::size_t(d)] >= long(box[std::size_t(d)])) return false;
+      return piece.mask->GetPixel({{g[0], g[1], g[2]}}) != 0;
+    };
+    for (SliceAxis axis : {SliceAxis::Coronal, SliceAxis::Sagittal}) {
+      slices.setAxis(axis);
+      std::size_t count = 0;
+      for (int slice : {slices.sliceCount() / 3, slices.sliceCount() / 2}) {
+        slices.setSlice(slice);
+        QCOMPARE(slices.shownContours(), std::size_t(0));
+        const auto shown = slices.shownCrossings();
+        QCOMPARE(shown.size(), std::size_t(1));
+        for (const PlaneCrossing& c : shown[0].second) {
+          // Marching squares puts a point halfway between an inside and an outside voxel.
+          const long below = long(std::floor(c.u));
+          QCOMPARE(c.u - double(below), 0.5);
+          const bool a = axis == SliceAxis::Coronal ? inside(below, slice, c.slice)
+                                                    : inside(slice, below, c.slice);
+          const bool b = axis == SliceAxis::Coronal ? inside(below + 1, slice, c.slice)
+                                                    : inside(slice, below + 1, c.slice);
+          QVERIFY2(a != b, qPrintable(QString("crossing %1 on slice %2").arg(c.u).arg(c.slice)));
+          ++count;
+        }
+      }
+      QVERIFY(count > 20);
+    }
+    slices.setAxis(SliceAxis::Axial);
+  }
+
+  void imageSlicesCoronal() {
+    SliceView& slices = window_->sliceView();
+    slices.setAxis(SliceAxis::Coronal);
+    slices.setWindowLevel(bonePreset());
+    QVERIFY(!slices.shownCrossings().at(0).second.empty());
+    const QString why = checkAgainstBaseline(slices.grab().toImage(), "slices-coronal");
+    QVERIFY2(why.isEmpty(), qPrintable(why));
+    slices.setAxis(SliceAxis::Axial);
   }
 
   void recentFilesOrderAndDedupe() {
