@@ -32,6 +32,7 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
   ASSERT_FALSE(pipeline.pieces().empty());
   const auto spacing = pipeline.labels()->GetSpacing();
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
+  std::size_t large = 0, valid = 0, crossings = 0;
   for (const auto& piece : pipeline.pieces()) {
     const FragmentMesher& m = *piece;
     SCOPED_TRACE("label " + std::to_string(m.contours().label) + " piece " +
@@ -53,9 +54,21 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
     EXPECT_EQ(r.duplicates, 0u);
     if (double(m.contours().voxels) * voxelMm3 >= 1000.0) {
       EXPECT_TRUE(r.closed);
+      EXPECT_TRUE(r.manifold) << r.nonManifoldEdges << " edges, " << r.nonManifoldVertices
+                              << " vertices";
       EXPECT_GT(r.volumeMm3, 0.0);
+      ++large;
+      if (r.closed && r.manifold && r.outward && r.selfIntersections == 0) ++valid;
+      crossings += r.selfIntersections;
     }
   }
+  // Measured with the sewing repair (2026-12-13): 001 has 3 of its 4 large pieces valid (the
+  // sacrum-side label 1 keeps 27 crossing pairs in saddle fills), 002 4 of 5 (label 1: 60).
+  // These bounds catch a regression; raise them as the remaining saddles are solved.
+  std::printf("%s: %zu of %zu large pieces valid, %zu crossing pairs\n", GetParam().c_str(), valid,
+              large, crossings);
+  EXPECT_GE(valid + 1, large) << "at most one large piece may still have crossings";
+  EXPECT_LE(crossings, 100u);
 }
 
 INSTANTIATE_TEST_SUITE_P(RealData, PelvisMesh, ::testing::Values("001", "002"));
