@@ -12,6 +12,7 @@ fragmesh_add_library(ui
     Controller.cpp
     Document.cpp
     FragmentTable.cpp
+    HuHistogram.cpp
     Isolation.cpp
     LayerPanel.cpp
     MainWindow.cpp

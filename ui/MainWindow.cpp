@@ -4,6 +4,7 @@
 #include "core/phantom/PhantomKind.h"
 #include "ui/AboutDialog.h"
 #include "ui/FragmentTable.h"
+#include "ui/HuHistogram.h"
 #include "ui/LayerPanel.h"
 #include "ui/MeshExport.h"
 #include "ui/MeshView.h"
@@ -144,6 +145,8 @@ QWidget* MainWindow::buildSlicePane() {
   layout->addWidget(inner);
   layout->addWidget(sliceView_, 1);
   layout->addWidget(slider);
+  histogram_ = new HuHistogram(*controller_, pane);
+  layout->addWidget(histogram_);
   connect(axis, &QComboBox::currentIndexChanged, this,
           [this](int i) { sliceView_->setAxis(SliceAxis(i)); });
   connect(preset, &QComboBox::currentIndexChanged, this, [this](int i) {
@@ -354,7 +357,7 @@ void MainWindow::updateStudyInfo() {
   const HuImage& ct = *p.study().ct;
   const auto size = ct.GetLargestPossibleRegion().GetSize();
   const auto spacing = ct.GetSpacing();
-  const auto [lo, hi] = valueRange(ct);
+  const auto [lo, hi] = voxelRange(ct);
   QString text = tr("<b>%1</b><br>grid %2 × %3 × %4<br>spacing %5 × %6 × %7 mm<br>HU %8 … %9")
                      .arg(document_.input().toHtmlEscaped())
                      .arg(size[0])

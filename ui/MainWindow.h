@@ -19,6 +19,7 @@ namespace fm::ui {
 
 class AboutDialog;
 class FragmentTable;
+class HuHistogram;
 class LayerPanel;
 class MeshView;
 class SliceView;
@@ -36,6 +37,7 @@ class MainWindow : public QMainWindow {
   SliceView& sliceView() { return *sliceView_; }
   LayerPanel& layerPanel() { return *layerPanel_; }
   FragmentTable& fragmentTable() { return *fragments_; }
+  HuHistogram& histogram() { return *histogram_; }
 
   /// Saves a screenshot of the patella-style tour: one PNG per mode into @p folder.
   void saveModeScreenshots(const std::filesystem::path& folder);
@@ -71,6 +73,7 @@ class MainWindow : public QMainWindow {
   Controller* controller_;
   MeshView* meshView_;
   SliceView* sliceView_;
+  HuHistogram* histogram_;
   LayerPanel* layerPanel_;
   FragmentTable* fragments_;
   QLabel* studyInfo_;

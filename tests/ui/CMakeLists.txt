@@ -14,7 +14,8 @@ vtk_module_autoinit(TARGETS test_ui MODULES ${VTK_LIBRARIES})
 set(ui_tests openPatella sewingReplayEnd sewingThresholdReRunsOnlySewing pickIsolatesCone
   badInputKeepsResults runKeepsGuiResponsive workspaceRoundTrip exportAll imageSlices imageConesLevel1 imagePatches imageMesh aboutShowsVersions
   seriesChooserDefaultsToLargest dicomFolderChoosesSeries recentFilesOrderAndDedupe dropOpensStudy
-  planeCrossingsOnHandMadeContours coronalContoursOnMaskBoundary imageSlicesCoronal)
+  planeCrossingsOnHandMadeContours coronalContoursOnMaskBoundary imageSlicesCoronal
+  histogramDragSetsThreshold)
 foreach(t ${ui_tests})
   add_test(NAME ui.${t}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh $<TARGET_FILE:test_ui> ${t})

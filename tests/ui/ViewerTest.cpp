@@ -11,6 +11,7 @@
 #include "ui/AboutDialog.h"
 #include "ui/ContourCrossings.h"
 #include "ui/FragmentTable.h"
+#include "ui/HuHistogram.h"
 #include "ui/Isolation.h"
 #include "ui/LayerPanel.h"
 #include "ui/MainWindow.h"
@@ -24,6 +25,7 @@
 #include "ui/Workspace.h"
 
 #include <QApplication>
+#include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFile>
@@ -422,6 +424,46 @@ class ViewerTest : public QObject {
     const QString why = checkAgainstBaseline(slices.grab().toImage(), "slices-coronal");
     QVERIFY2(why.isEmpty(), qPrintable(why));
     slices.setAxis(SliceAxis::Axial);
+  }
+
+  void histogramDragSetsThreshold() {
+    HuHistogram& histogram = window_->histogram();
+    QVERIFY(histogram.isVisible());
+    QVERIFY(!histogram.counts().empty());
+    // Every voxel within the threshold's range (-1000 .. 4000 HU) is counted once; air below
+    // -1000 HU is left out.
+    std::size_t counted = 0, expected = 0;
+    for (std::size_t c : histogram.counts()) counted += c;
+    const HuImage& ct = *window_->document().pipeline().study().ct;
+    const float* v = ct.GetBufferPointer();
+    for (std::size_t i = 0; i < ct.GetLargestPossibleRegion().GetNumberOfPixels(); ++i)
+      expected += v[i] >= -1000 && v[i] <= 4000;
+    QCOMPARE(counted, expected);
+
+    const Pipeline& p = window_->document().pipeline();
+    const std::size_t segmentations = p.runs(Stage::Segmentation);
+    const double before = window_->controller().options().segmentation.thresholdHu;
+    const double target = before + 120;
+    const int y = histogram.height() / 2;
+    QTest::mousePress(&histogram, Qt::LeftButton, {}, QPoint(int(histogram.xOf(before)), y));
+    // A drag in steps: each step shows at once, the pipeline re-runs once at the end.
+    for (int step = 1; step <= 6; ++step) {
+      const double hu = before + (target - before) * step / 6;
+      QTest::mouseMove(&histogram, QPoint(int(std::round(histogram.xOf(hu))), y));
+    }
+    const int x = int(std::round(histogram.xOf(target)));
+    QTest::mouseRelease(&histogram, Qt::LeftButton, {}, QPoint(x, y));
+    const double dropped = std::round(histogram.huAt(x) / 10) * 10;
+    QVERIFY(std::abs(dropped - target) <= 10 + histogram.binWidthHu());
+    QCOMPARE(window_->controller().options().segmentation.thresholdHu, dropped);
+    auto* spin = window_->findChild<QDoubleSpinBox*>("segmentation.threshold_hu");
+    QVERIFY(spin);
+    QCOMPARE(spin->value(), dropped);
+    QVERIFY(window_->controller().waitForIdle());
+    QCOMPARE(p.options().segmentation.thresholdHu, dropped);
+    QCOMPARE(p.runs(Stage::Segmentation), segmentations + 1);
+    QVERIFY(window_->document().hasResults());
+    histogram.grab().save(FRAGMESH_TEST_BINARY_DIR "/histogram.png");  // to look at
   }
 
   void recentFilesOrderAndDedupe() {
