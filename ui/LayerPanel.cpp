@@ -160,10 +160,14 @@ void LayerPanel::refresh() {
 void LayerPanel::refreshMcTable() {
   if (!view_.layerVisible(Layer::MarchingCubes)) return;
   const auto n = view_.mcNumbers();
-  if (!n) return;
   auto set = [this](int row, int column, const QString& text) {
     mcTable_->setItem(row, column, new QTableWidgetItem(text));
   };
+  if (!n) {
+    if (view_.mcPending())
+      for (int row = 0; row < mcTable_->rowCount(); ++row) set(row, 1, tr("computing…"));
+    return;
+  }
   set(0, 0, QString::number(n->oursTriangles));
   set(0, 1, QString::number(n->mcTriangles));
   set(1, 0, QString::number(n->oursVertices));

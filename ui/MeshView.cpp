@@ -6,6 +6,7 @@
 
 #include "core/imaging/ImageTypes.h"
 
+#include <QThread>
 #include <QVBoxLayout>
 
 #include <vtkActor.h>
@@ -89,7 +90,10 @@ MeshView::MeshView(Document& document, QWidget* parent)
   connect(vtk_, &VtkWidget::clicked, this, [this](int x, int y) { pickAt(x, y); });
 }
 
-MeshView::~MeshView() = default;
+MeshView::~MeshView() {
+  // The worker only reads its own copies of the masks; it has to finish before they go.
+  if (mcWorker_) mcWorker_->wait();
+}
 
 vtkSmartPointer<vtkActor> MeshView::addActor(vtkPolyData* polys) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -113,6 +117,7 @@ void MeshView::rebuild() {
       if (a) vtk_->renderer()->RemoveActor(a);
   }
   pieces_.clear();
+  ++generation_;
   const Pipeline& pipeline = document_.pipeline();
   for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
     const FragmentMesher& piece = *pipeline.pieces()[i];
@@ -332,23 +337,48 @@ void MeshView::rebuildSelection() {
 }
 
 void MeshView::ensureMc() {
-  if (document_.busy()) return;
+  if (document_.busy() || mcWorker_) return;  // a running worker calls again when it is done
   const Pipeline& pipeline = document_.pipeline();
   if (!pipeline.labels()) return;
+  // The masks are shared, never changed in place (a re-run makes new ones), so the worker reads
+  // its copies of the pointers while the pipeline moves on.
+  std::vector<std::pair<std::size_t, PieceMask>> jobs;
+  for (std::size_t i = 0; i < pieces_.size(); ++i)
+    if (!pieces_[i].mcSurface) jobs.emplace_back(i, pipeline.mask(i));
+  if (jobs.empty()) return;
   const GridFrame frame = gridFrameOf(*pipeline.labels());
-  bool computed = false;
-  for (std::size_t i = 0; i < pieces_.size(); ++i) {
-    PieceActors& p = pieces_[i];
-    if (p.mcSurface) continue;
-    computed = true;
-    p.mcSurface = marchingCubes(pipeline.mask(i), frame);
+  auto results = std::make_shared<std::vector<std::pair<std::size_t, McSurface>>>();
+  mcResults_ = results;
+  mcGeneration_ = generation_;
+  mcWorker_ = QThread::create([jobs = std::move(jobs), frame, results] {
+    for (const auto& [piece, mask] : jobs) results->emplace_back(piece, marchingCubes(mask, frame));
+  });
+  connect(mcWorker_, &QThread::finished, this, &MeshView::mcFinished);
+  mcWorker_->start();
+  emit mcChanged();  // the table says it is computing
+}
+
+void MeshView::mcFinished() {
+  mcWorker_->deleteLater();
+  mcWorker_ = nullptr;
+  const auto results = std::move(mcResults_);
+  if (mcGeneration_ != generation_ || document_.busy()) {
+    // Results of an older run: the surfaces of the current one are still to be made.
+    if (!document_.busy() && layerVisible(Layer::MarchingCubes)) ensureMc();
+    emit mcChanged();
+    return;
+  }
+  for (auto& [piece, surface] : *results) {
+    PieceActors& p = pieces_[piece];
+    p.mcSurface = std::move(surface);
     p.mc = addActor(smooth(mcSurface(*p.mcSurface, QColor(200, 200, 200))));
     p.mc->GetMapper()->ScalarVisibilityOff();
     p.mc->GetProperty()->SetColor(0.82, 0.82, 0.85);
   }
-  if (!computed) return;
   setMcBeside(mcBeside_);
+  updateVisibility();
   emit mcChanged();
+  render();
 }
 
 void MeshView::setMcBeside(bool beside) {
@@ -364,9 +394,11 @@ void MeshView::setMcBeside(bool beside) {
 std::optional<McNumbers> MeshView::mcNumbers() {
   const int piece = document_.currentPiece();
   if (document_.busy() || piece < 0 || std::size_t(piece) >= pieces_.size()) return std::nullopt;
-  ensureMc();
   const PieceActors& p = pieces_[std::size_t(piece)];
-  if (!p.mcSurface) return std::nullopt;
+  if (!p.mcSurface) {
+    ensureMc();
+    return std::nullopt;
+  }
   const MeshReport& r = document_.pipeline().pieces()[std::size_t(piece)]->report();
   McNumbers n;
   n.oursTriangles = r.triangles;

@@ -13,9 +13,11 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
+class QThread;
 class vtkActor;
 class vtkPolyData;
 
@@ -82,8 +84,12 @@ class MeshView : public QWidget {
   const std::vector<std::size_t>& isolated() const { return isolated_; }
   /// Places the marching-cubes surface beside ours (else over it, translucent).
   void setMcBeside(bool beside);
-  /// The comparison of the current piece (computes marching cubes when needed).
+  /// The comparison of the current piece; nullopt while marching cubes still runs (it runs in a
+  /// worker thread, started by showing the layer or by asking for the numbers; mcChanged()
+  /// announces the result).
   std::optional<McNumbers> mcNumbers();
+  /// True while the marching-cubes worker runs.
+  bool mcPending() const { return mcWorker_ != nullptr; }
 
   /// The standard view: from the front (anterior, -y in LPS), head up, fitting what is shown.
   void resetCamera();
@@ -105,7 +111,9 @@ class MeshView : public QWidget {
   void rebuildCones();
   void rebuildReplay();
   void rebuildSelection();
+  /// Starts marching cubes in a worker for the pieces that have no surface yet.
   void ensureMc();
+  void mcFinished();
   void updateVisibility();
   vtkSmartPointer<vtkActor> addActor(vtkPolyData* polys);
   void setData(vtkActor* actor, vtkPolyData* polys);
@@ -124,6 +132,11 @@ class MeshView : public QWidget {
   bool isolate_ = false;
   std::vector<std::size_t> isolated_;
   bool mcBeside_ = true;
+  QThread* mcWorker_ = nullptr;
+  /// Bumped by every rebuild: a marching-cubes result of an older generation is dropped.
+  int generation_ = 0;
+  int mcGeneration_ = 0;
+  std::shared_ptr<std::vector<std::pair<std::size_t, McSurface>>> mcResults_;
   bool cameraSet_ = false;
 };
 

@@ -15,7 +15,7 @@ set(ui_tests openPatella sewingReplayEnd sewingThresholdReRunsOnlySewing pickIso
   badInputKeepsResults runKeepsGuiResponsive workspaceRoundTrip exportAll imageSlices imageConesLevel1 imagePatches imageMesh aboutShowsVersions
   seriesChooserDefaultsToLargest dicomFolderChoosesSeries recentFilesOrderAndDedupe dropOpensStudy
   planeCrossingsOnHandMadeContours coronalContoursOnMaskBoundary imageSlicesCoronal
-  histogramDragSetsThreshold)
+  histogramDragSetsThreshold marchingCubesOffGuiThread)
 foreach(t ${ui_tests})
   add_test(NAME ui.${t}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-with-display.sh $<TARGET_FILE:test_ui> ${t})

@@ -466,6 +466,32 @@ class ViewerTest : public QObject {
     histogram.grab().save(FRAGMESH_TEST_BINARY_DIR "/histogram.png");  // to look at
   }
 
+  void marchingCubesOffGuiThread() {
+    MeshView& view = window_->meshView();
+    QSignalSpy changed(&view, &MeshView::mcChanged);
+    view.setLayerVisible(Layer::MarchingCubes, true);
+    // Showing the layer only starts the worker: nothing is there yet, and the GUI goes on.
+    QVERIFY(view.mcPending());
+    QVERIFY(!view.mcNumbers().has_value());
+    QCOMPARE(view.shownCount(Layer::MarchingCubes), std::size_t(0));
+    QTRY_VERIFY_WITH_TIMEOUT(!view.mcPending(), 120000);
+    QVERIFY(changed.count() >= 2);  // started, then done
+    const auto n = view.mcNumbers();
+    QVERIFY(n.has_value());
+    const Pipeline& p = window_->document().pipeline();
+    const McSurface direct = marchingCubes(p.mask(0), gridFrameOf(*p.labels()));
+    QCOMPARE(n->mcTriangles, direct.triangles.size());
+    QCOMPARE(n->mcVertices, direct.positions.size());
+    QCOMPARE(view.shownCount(Layer::MarchingCubes), direct.triangles.size());
+    // A re-run drops the surfaces; they are made again, off the GUI thread, for the new results.
+    window_->controller().setParameter("sewing.max_gap_mm", 3.5);
+    QVERIFY(window_->controller().waitForIdle());
+    QTRY_VERIFY_WITH_TIMEOUT(!view.mcPending(), 120000);
+    QCOMPARE(view.shownCount(Layer::MarchingCubes), direct.triangles.size());
+    QVERIFY(view.mcNumbers().has_value());
+    view.setLayerVisible(Layer::MarchingCubes, false);
+  }
+
   void recentFilesOrderAndDedupe() {
     QStringList list;
     for (const char* p : {"/a", "/b", "/c"}) list = pushRecentFile(list, p);
