@@ -57,6 +57,7 @@ json patchJson(const FragmentMesher& m) {
           {"isolated_runs_absorbed", m.absorbedRuns()},
           {"uncovered_points", p.uncoveredPoints},
           {"non_manifold_edges", p.nonManifoldEdges},
+          {"overused_dropped", p.overusedDropped},
           {"triangles", p.triangles}};
 }
 

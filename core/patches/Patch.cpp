@@ -8,7 +8,9 @@
 #include <Eigen/Geometry>  // cross
 #include <Eigen/LU>        // determinant
 #include <algorithm>
+#include <cstdint>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace fm {
@@ -120,6 +122,11 @@ std::vector<Triangle> finalizeTriangles(const PointCloud& cloud, std::vector<Tri
   const GridFrame& f = cloud.frame;
   const bool mirrored = (f.direction * f.spacing.asDiagonal()).determinant() < 0.0;
   std::set<Triangle> seen;
+  auto edgeKey = [](PointId a, PointId b) {
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+  };
+  std::unordered_set<std::uint64_t> halfEdges;
+  std::unordered_map<std::uint64_t, int> edgeUses;
   std::vector<Triangle> result;
   result.reserve(raw.size());
   for (Triangle t : raw) {
@@ -133,6 +140,24 @@ std::vector<Triangle> finalizeTriangles(const PointCloud& cloud, std::vector<Tri
       continue;
     }
     if (mirrored) std::swap(t[1], t[2]);
+    // A patch is a manifold piece of surface: every directed edge once, every edge in at most
+    // two triangles. Two strips of one cone can meet over a rung (a polyline paired twice on a
+    // branching slice pair); the later triangle is left out and its gap closed by the sewing.
+    bool overused = false;
+    for (int e = 0; e < 3 && !overused; ++e) {
+      const PointId a = t[e], b = t[(e + 1) % 3];
+      overused = halfEdges.count(edgeKey(a, b)) != 0 ||
+                 edgeUses[edgeKey(std::min(a, b), std::max(a, b))] >= 2;
+    }
+    if (overused) {
+      ++stats.overusedDropped;
+      continue;
+    }
+    for (int e = 0; e < 3; ++e) {
+      const PointId a = t[e], b = t[(e + 1) % 3];
+      halfEdges.insert(edgeKey(a, b));
+      ++edgeUses[edgeKey(std::min(a, b), std::max(a, b))];
+    }
     result.push_back(t);
   }
   return result;

@@ -28,6 +28,7 @@ void PatchStats::add(const PatchStats& o) {
   misorientedEdges += o.misorientedEdges;
   boundaryEdges += o.boundaryEdges;
   nonManifoldVertices += o.nonManifoldVertices;
+  overusedDropped += o.overusedDropped;
   degenerateDropped += o.degenerateDropped;
   minAngles.merge(o.minAngles);
 }
@@ -45,7 +46,8 @@ std::string PatchStats::summary() const {
       << " points in " << absorbedRuns << " runs\n"
       << "non-manifold edges " << nonManifoldEdges << ", misoriented edges " << misorientedEdges
       << ", non-manifold vertices " << nonManifoldVertices << ", boundary edges " << boundaryEdges
-      << ", dropped " << degenerateDropped << "\n"
+      << ", dropped " << degenerateDropped << " degenerate, " << overusedDropped
+      << " overusing an edge\n"
       << "min angle (deg) " << minAngles.minDeg << "; per 10 deg:";
   for (std::size_t b : minAngles.bins) out << ' ' << b;
   out << "\n";

@@ -43,6 +43,10 @@ struct PatchStats {
   std::size_t boundaryEdges = 0;        ///< edges in one triangle: what the sewing stage closes
   std::size_t nonManifoldVertices = 0;  ///< vertices with two separate fans (TriangleSetCheck.h)
   std::size_t degenerateDropped = 0;    ///< degenerate or duplicate triangles removed (expect 0)
+  std::size_t overusedDropped = 0;  ///< triangles that would reuse a directed edge or give an edge
+                                    ///< a third triangle (two strips of one cone over one rung),
+                                    ///< left out so the patch stays a manifold: a boundary the
+                                    ///< sewing stage closes
   MinAngleHistogram minAngles;
 
   /// Adds @p other's counts (summing clusters into a fragment report).

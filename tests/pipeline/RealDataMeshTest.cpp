@@ -47,6 +47,9 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
         GetParam().c_str(), m.contours().label, m.contours().piece, m.cloud().size(), r.triangles,
         r.closed, r.manifold, r.outward, r.selfIntersections, r.components, r.verticesOffContours,
         r.volumeMm3 / 1000, m.sewing().counts.fallbackLoops);
+    // Patches are manifold pieces of surface (issue 4): no edge in three patch triangles.
+    EXPECT_EQ(m.patchStats().nonManifoldEdges, 0u);
+    EXPECT_EQ(m.patchStats().misorientedEdges, 0u);
     // One vertex = one contour point, for life: nothing moved, nothing added.
     EXPECT_EQ(r.verticesOffContours, 0u);
     EXPECT_EQ(r.coincidentVertices, 0u);
