@@ -18,6 +18,7 @@ option(FRAGMESH_BUILD_IMAGING "Build the ITK imaging stage, the CLI and its test
 option(FRAGMESH_BUILD_GUI "Build the Qt6 + VTK viewer" ON)
 option(FRAGMESH_BUILD_TESTS "Build the tests" ON)
 option(FRAGMESH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FRAGMESH_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FragMeshTargets)
@@ -40,6 +41,17 @@ find_package(nlohmann_json 3 REQUIRED)
 # Where the real CT data of ../shared/data lives; tests that need it skip when it is absent.
 set(FRAGMESH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the real CT test data")
 
+if(FRAGMESH_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FRAGMESH_BUILD_FUZZERS needs clang (libFuzzer): configure with "
+      "-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  # Coverage feedback for every FragMesh library, and the engine's asserts kept on: an assert
+  # that fires is a finding, not something NDEBUG should hide. Eigen's own index checks stay
+  # off: traced by the fuzzer's comparison hooks they took most of each run.
+  add_compile_options(-fsanitize=fuzzer-no-link -UNDEBUG -DEIGEN_NO_DEBUG)
+endif()
+
 add_subdirectory(core)
 if(FRAGMESH_BUILD_IMAGING AND FRAGMESH_BUILD_GUI)
   add_subdirectory(ui)
@@ -51,4 +63,6 @@ add_subdirectory(packaging)
 if(FRAGMESH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(FRAGMESH_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -20,7 +20,7 @@ fragmesh_add_test(test_geometry
   LINKS fragmesh::geometry LABELS unit)
 
 # The engine's tests build with no imaging or GUI stack; the rest need ITK (and Qt/VTK).
-set(test_dirs phantom tetratree patches sewing mesh)
+set(test_dirs phantom tetratree patches sewing mesh fuzz)
 if(FRAGMESH_BUILD_IMAGING)
   list(APPEND test_dirs imaging pipeline cli)
 endif()

@@ -33,6 +33,10 @@ struct PointCloud {
 
 /// Flattens a fragment's outer contours into a point cloud (ids in contour order).
 /// Contours with fewer than 3 points are skipped: they bound no area.
+/// @throws InputError when the frame's spacing is not positive and finite, its origin or
+///   directions are not finite or its direction matrix is singular, when a point is not finite,
+///   or when two points share a position (a contour repeating a point or touching itself or
+///   another): the exact predicates of every later stage assume finite, distinct points
 PointCloud makePointCloud(const FragmentContours& fragment);
 
 }  // namespace fm

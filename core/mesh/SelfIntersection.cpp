@@ -27,6 +27,9 @@ class BoxTree {
       : boxes_(boxes), items_(std::move(items)) {
     centres_.resize(boxes.size());
     for (std::uint32_t i : items_) centres_[i] = (boxes[i].lo + boxes[i].hi) / 2;
+    // No node at all for no items: an empty leaf would read as an inner node (count 0) and the
+    // traversal would recurse into node 0 for ever (a soup of degenerate triangles only).
+    if (items_.empty()) return;
     nodes_.reserve(2 * items_.size() / kLeafSize + 2);
     build(0, static_cast<std::uint32_t>(items_.size()));
   }

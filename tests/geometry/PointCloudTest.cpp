@@ -1,6 +1,10 @@
 #include "core/geometry/PointCloud.h"
 
+#include "core/geometry/Error.h"
+
 #include <gtest/gtest.h>
+
+#include <limits>
 
 namespace fm {
 namespace {
@@ -28,6 +32,31 @@ TEST(PointCloud, IdsAndNeighboursFollowContours) {
   EXPECT_EQ(cloud[6].next, 4u);
   EXPECT_EQ(cloud[5].slice, 1);
   EXPECT_EQ(cloud[5].contour, 1u);
+}
+
+// Found by fuzzing (tests/fuzz/regressions/fuzz_contours): input the engine's exact predicates
+// cannot work with is refused here, with a message, instead of failing deep in the sewing.
+TEST(PointCloud, RefusesRepeatedOrTouchingPoints) {
+  FragmentContours f;
+  f.contours = {ring(0, 4)};
+  f.contours[0].points[2] = f.contours[0].points[1];
+  EXPECT_THROW(makePointCloud(f), InputError);
+  f.contours = {ring(0, 4), ring(0, 3)};  // the second contour touches the first everywhere
+  EXPECT_THROW(makePointCloud(f), InputError);
+}
+
+TEST(PointCloud, RefusesBrokenFramesAndPoints) {
+  FragmentContours f;
+  f.contours = {ring(0, 4), ring(1, 4)};
+  EXPECT_NO_THROW(makePointCloud(f));
+  f.frame.spacing.z() = 0;
+  EXPECT_THROW(makePointCloud(f), InputError);
+  f.frame = {};
+  f.frame.direction.col(2).setZero();
+  EXPECT_THROW(makePointCloud(f), InputError);
+  f.frame = {};
+  f.contours[1].points[0].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(makePointCloud(f), InputError);
 }
 
 }  // namespace
