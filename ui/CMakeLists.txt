@@ -8,6 +8,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor Filt
 fragmesh_add_library(ui
   SOURCES
     AboutDialog.cpp
+    Autosave.cpp
     ContourCrossings.cpp
     Controller.cpp
     Document.cpp

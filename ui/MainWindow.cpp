@@ -3,6 +3,7 @@
 #include "core/imaging/ImageIO.h"
 #include "core/phantom/PhantomKind.h"
 #include "ui/AboutDialog.h"
+#include "ui/Autosave.h"
 #include "ui/FragmentTable.h"
 #include "ui/HuHistogram.h"
 #include "ui/LayerPanel.h"
@@ -18,11 +19,13 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -121,6 +124,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // A study counts as opened once it was read, whether or not its pipeline run succeeds.
   connect(&document_, &Document::studyChanged, this, [this] { addRecentFile(document_.input()); });
   setAcceptDrops(true);
+  autosave_ = new Autosave(
+      [this]() -> std::optional<Workspace> {
+        if (document_.input().isEmpty()) return std::nullopt;
+        return currentWorkspace();
+      },
+      this);
   buildMenus();
   resize(1280, 800);
   resizeDocks({left, right}, {300, 280}, Qt::Horizontal);
@@ -392,7 +401,7 @@ void MainWindow::showError(const QString& title, const QString& message) {
   QMessageBox::warning(this, title, message);
 }
 
-void MainWindow::saveWorkspaceTo(const std::filesystem::path& path) {
+Workspace MainWindow::currentWorkspace() const {
   Workspace w;
   w.input = document_.input().toStdString();
   w.labels = document_.labelsPath().toStdString();
@@ -408,11 +417,40 @@ void MainWindow::saveWorkspaceTo(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < kLayerCount; ++i)
     w.layers[toString(Layer(i))] = meshView_->layerVisible(Layer(i));
   w.coneLevel = meshView_->coneLevel();
+  return w;
+}
+
+void MainWindow::saveWorkspaceTo(const std::filesystem::path& path) {
   try {
-    saveWorkspace(w, path);
+    saveWorkspace(currentWorkspace(), path);
   } catch (const std::exception& e) {
     showError(tr("Cannot save the workspace"), QString::fromUtf8(e.what()));
   }
+}
+
+void MainWindow::offerRecovery() {
+  const QStringList orphans = Autosave::orphans();
+  if (orphans.isEmpty()) return;
+  const QString newest = orphans.front();
+  const QString answer = qEnvironmentVariable("FRAGMESH_RECOVERY");
+  bool restore = answer == "restore";
+  if (answer.isEmpty()) {
+    if (qEnvironmentVariableIsSet("FRAGMESH_NO_DIALOGS")) return;
+    QString input;
+    try {
+      input = QString::fromStdString(loadWorkspace(newest.toStdString()).input);
+    } catch (const std::exception&) {
+      input = tr("(the file is damaged)");
+    }
+    restore = QMessageBox::question(
+                  this, tr("Restore the last session?"),
+                  tr("FragMesh did not close properly last time. Restore the session it "
+                     "autosaved at %1?\n\nStudy: %2")
+                      .arg(QFileInfo(newest).lastModified().toString(Qt::TextDate), input),
+                  QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+  }
+  if (restore) loadWorkspaceFrom(newest.toStdString());  // reads it at once; a bad one is reported
+  for (const QString& f : orphans) QFile::remove(f);
 }
 
 void MainWindow::loadWorkspaceFrom(const std::filesystem::path& path) {

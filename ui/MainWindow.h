@@ -5,6 +5,7 @@
 /// controls and the tuning panel on the right, progress and cancel in the status bar.
 #include "ui/Controller.h"
 #include "ui/Document.h"
+#include "ui/Workspace.h"
 
 #include <QMainWindow>
 
@@ -18,6 +19,7 @@ class QPushButton;
 namespace fm::ui {
 
 class AboutDialog;
+class Autosave;
 class FragmentTable;
 class HuHistogram;
 class LayerPanel;
@@ -44,8 +46,16 @@ class MainWindow : public QMainWindow {
   /// Opens a study the way File ▸ Open does: a DICOM folder with several series asks which one
   /// (SeriesChooser). Returns false when the user cancelled the choice.
   bool openPath(const QString& path, const QString& labels = {});
+  /// The session as a workspace: input, options, camera, layers.
+  Workspace currentWorkspace() const;
   void saveWorkspaceTo(const std::filesystem::path& path);
   void loadWorkspaceFrom(const std::filesystem::path& path);
+
+  Autosave& autosave() { return *autosave_; }
+  /// When a crashed session left an autosave, asks whether to restore it (the newest), then
+  /// removes the crashed sessions' autosaves. FRAGMESH_RECOVERY=restore or =discard answers
+  /// without asking; with FRAGMESH_NO_DIALOGS and no answer the files stay for the next start.
+  void offerRecovery();
 
   /// The build's version text for Help ▸ About (fm::versionText: version, commit, libraries).
   void setVersionText(const QString& text) { versionText_ = text; }
@@ -81,6 +91,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_;
   QPushButton* cancel_;
   QMenu* recent_ = nullptr;
+  Autosave* autosave_;
   QString versionText_;
 };
 

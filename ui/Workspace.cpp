@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -13,11 +14,11 @@ namespace fm::ui {
 
 using nlohmann::json;
 
-void saveWorkspace(const Workspace& w, const std::filesystem::path& path) {
+std::string workspaceJson(const Workspace& w) {
   json options = json::object();
   for (const Parameter& p : parameters()) options[std::string(p.key)] = p.get(w.options);
   json j = {{"format", "fragmesh-workspace"},
-            {"version", 1},
+            {"version", kWorkspaceVersion},
             {"input", w.input},
             {"labels", w.labels},
             {"series", w.series},
@@ -29,8 +30,11 @@ void saveWorkspace(const Workspace& w, const std::filesystem::path& path) {
                    {"focal_point", w.camera->focalPoint},
                    {"view_up", w.camera->viewUp},
                    {"view_angle", w.camera->viewAngle}};
-  const std::string text = j.dump(2) + "\n";
-  writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+  return j.dump(2) + "\n";
+}
+
+void saveWorkspace(const Workspace& w, const std::filesystem::path& path) {
+  writeFileAtomically(path, workspaceJson(w));
 }
 
 Workspace loadWorkspace(const std::filesystem::path& path) {
@@ -40,11 +44,22 @@ Workspace loadWorkspace(const std::filesystem::path& path) {
   try {
     in >> j;
   } catch (const json::exception& e) {
-    throw InputError(path.string() + " is not a FragMesh workspace (JSON error: " + e.what() + ")");
+    throw InputError(path.string() +
+                     " is damaged or not a FragMesh workspace (JSON error: " + e.what() + ")");
   }
-  if (j.value("format", "") != "fragmesh-workspace")
+  if (!j.is_object())
+    throw InputError(path.string() + " is not a FragMesh workspace (not a JSON object)");
+  if (j.value("format", json()) != "fragmesh-workspace")
     throw InputError(path.string() +
                      " is not a FragMesh workspace (no \"format\": \"fragmesh-workspace\")");
+  const json version = j.value("version", json(kWorkspaceVersion));
+  if (!version.is_number_integer() || version.get<std::int64_t>() < 1)
+    throw InputError(path.string() + ": \"version\" must be a whole number from 1, not " +
+                     version.dump());
+  if (version.get<std::int64_t>() > kWorkspaceVersion)
+    throw InputError(path.string() + " was written by a newer FragMesh (workspace format version " +
+                     version.dump() + "; this FragMesh reads up to version " +
+                     std::to_string(kWorkspaceVersion) + "): update FragMesh to open it");
   Workspace w;
   try {
     w.input = j.value("input", "");

@@ -27,9 +27,17 @@ struct Workspace {
   int coneLevel = 1;
 };
 
+/// The format version this FragMesh writes and the newest it reads.
+inline constexpr int kWorkspaceVersion = 1;
+
+/// The JSON text of @p workspace (what saveWorkspace writes).
+std::string workspaceJson(const Workspace& workspace);
 /// Writes @p workspace atomically. @throws IoError
 void saveWorkspace(const Workspace& workspace, const std::filesystem::path& path);
-/// Reads a workspace; unknown option keys are reported, not ignored. @throws InputError, IoError
+/// Reads a workspace; unknown option keys are reported, not ignored. A file that is not a JSON
+/// object (corrupt, truncated) or whose "version" is newer than kWorkspaceVersion is refused
+/// with a message saying so; a file with no "version" is read as version 1.
+/// @throws InputError, IoError
 Workspace loadWorkspace(const std::filesystem::path& path);
 
 }  // namespace fm::ui

@@ -1,4 +1,5 @@
-// fragmesh: the viewer. fragmesh [PATH] [--labels FILE] [--series UID] [--screenshots DIR]
+// fragmesh: the viewer. fragmesh [PATH] [--labels FILE] [--series UID] [--workspace FILE]
+// [--screenshots DIR]
 // PATH is a DICOM folder, a volume file or phantom:KIND. --screenshots saves one PNG per view mode
 // of PATH into DIR and quits (the docs' screenshots are made this way).
 #include "app/cli/Version.h"
@@ -27,10 +28,12 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("PATH", "DICOM folder, volume file or phantom:KIND", "[PATH]");
   QCommandLineOption labels("labels", "Fragment label map on the study's grid.", "FILE");
   QCommandLineOption series("series", "The DICOM series to load (default: the largest).", "UID");
+  QCommandLineOption workspace("workspace", "Open a saved workspace (instead of PATH).", "FILE");
   QCommandLineOption screenshots("screenshots", "Save one PNG per view mode into DIR, then quit.",
                                  "DIR");
   parser.addOption(labels);
   parser.addOption(series);
+  parser.addOption(workspace);
   parser.addOption(screenshots);
   parser.process(app);
 
@@ -39,6 +42,11 @@ int main(int argc, char** argv) {
     window.setVersionText(QString::fromStdString(fm::versionText("fragmesh")));
     window.show();
     const QStringList args = parser.positionalArguments();
+    if (parser.isSet(workspace))
+      window.loadWorkspaceFrom(parser.value(workspace).toStdString());
+    else if (args.isEmpty() && !parser.isSet(screenshots))
+      // Nothing asked for: the moment to offer what a crashed session left.
+      QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     if (!args.isEmpty())
       window.controller().open(args.first(), parser.value(labels), parser.value(series));
     if (parser.isSet(screenshots)) {

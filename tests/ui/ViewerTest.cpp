@@ -9,6 +9,7 @@
 #include "core/pipeline/Parameters.h"
 #include "core/pipeline/StudySource.h"
 #include "ui/AboutDialog.h"
+#include "ui/Autosave.h"
 #include "ui/ContourCrossings.h"
 #include "ui/FragmentTable.h"
 #include "ui/HuHistogram.h"
@@ -25,21 +26,27 @@
 #include "ui/Workspace.h"
 
 #include <QApplication>
+#include <QDateTime>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFile>
+#include <QLabel>
 #include <QMenu>
 #include <QMimeData>
 #include <QPointer>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 
@@ -490,6 +497,129 @@ class ViewerTest : public QObject {
     QCOMPARE(view.shownCount(Layer::MarchingCubes), direct.triangles.size());
     QVERIFY(view.mcNumbers().has_value());
     view.setLayerVisible(Layer::MarchingCubes, false);
+  }
+
+  void workspaceRefusesCorruptAndFuture() {
+    QTemporaryDir dir;
+    auto write = [&](const char* name, const std::string& text) {
+      const std::filesystem::path path = dir.filePath(name).toStdString();
+      std::ofstream(path) << text;
+      return path;
+    };
+    auto refusal = [](const std::filesystem::path& path) -> QString {
+      try {
+        loadWorkspace(path);
+      } catch (const InputError& e) {
+        return QString::fromUtf8(e.what());
+      } catch (const std::exception& e) {
+        return QString("not an InputError: ") + e.what();
+      }
+      return {};
+    };
+    const std::filesystem::path good = dir.filePath("good.json").toStdString();
+    window_->saveWorkspaceTo(good);
+    std::ifstream in(good);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    QVERIFY(refusal(good).isEmpty());
+
+    const auto truncated = write("truncated.json", text.substr(0, text.size() / 2));
+    QString why = refusal(truncated);
+    QVERIFY2(why.contains("damaged or not a FragMesh workspace"), qPrintable(why));
+    why = refusal(write("array.json", "[1, 2, 3]"));
+    QVERIFY2(why.contains("not a JSON object"), qPrintable(why));
+
+    std::string future = text;
+    future.replace(future.find("\"version\": 1"), 12, "\"version\": 7");
+    const auto fromTheFuture = write("future.json", future);
+    why = refusal(fromTheFuture);
+    QVERIFY2(why.contains("newer FragMesh") && why.contains("version 7") &&
+                 why.contains("update FragMesh"),
+             qPrintable(why));
+    why =
+        refusal(write("text-version.json", R"({"format": "fragmesh-workspace", "version": "1"})"));
+    QVERIFY2(why.contains("\"version\" must be a whole number"), qPrintable(why));
+
+    // The viewer says so and keeps the open study.
+    for (const auto& bad : {truncated, fromTheFuture}) {
+      window_->loadWorkspaceFrom(bad);
+      QVERIFY(!window_->document().busy());
+      QCOMPARE(window_->document().input(), QString("phantom:patella"));
+      QStringList shown;
+      for (const QLabel* label : window_->statusBar()->findChildren<QLabel*>())
+        shown << label->text();
+      QVERIFY2(shown.contains("Cannot open the workspace"), qPrintable(shown.join(", ")));
+    }
+  }
+
+  void autosaveWritesWhenChanged() {
+    Autosave& autosave = window_->autosave();
+    QVERIFY(autosave.path().startsWith(Autosave::folder()));
+    QVERIFY(
+        autosave.path().endsWith(QString("autosave-%1.json").arg(QApplication::applicationPid())));
+    autosave.saveNow();  // whatever the timer has not written yet
+    QVERIFY(QFile::exists(autosave.path()));
+    QVERIFY(!autosave.saveNow());  // nothing changed
+    window_->controller().setParameter("sewing.max_gap_mm", 4.5);
+    QVERIFY(autosave.saveNow());
+    const Workspace saved = loadWorkspace(autosave.path().toStdString());
+    QCOMPARE(saved.input, std::string("phantom:patella"));
+    QCOMPARE(saved.options.sewing.maxGapMm, 4.5);
+    // Written atomically: no temporary file stays beside it; this session's file is no orphan.
+    QCOMPARE(QDir(Autosave::folder()).entryList(QDir::Files),
+             QStringList({QFileInfo(autosave.path()).fileName()}));
+    QVERIFY(Autosave::orphans().isEmpty());
+
+    // The timer saves a change by itself.
+    autosave.setIntervalSeconds(1);
+    const QDateTime before = QFileInfo(autosave.path()).lastModified();
+    window_->controller().setParameter("sewing.max_gap_mm", 3.5);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        loadWorkspace(autosave.path().toStdString()).options.sewing.maxGapMm == 3.5, 5000);
+    QVERIFY(QFileInfo(autosave.path()).lastModified() >= before);
+    QVERIFY(window_->controller().waitForIdle());
+
+    // A clean exit removes its autosave.
+    QString path;
+    {
+      Autosave other([] { return std::optional<Workspace>(Workspace{}); });
+      QVERIFY(other.saveNow());
+      path = other.path();
+      QVERIFY(QFile::exists(path));
+    }
+    QVERIFY(!QFile::exists(path));
+  }
+
+  void crashRecoveryRestoresSession() {
+    // A viewer with a non-default option, killed once it autosaved: an unclean exit.
+    QTemporaryDir dir;
+    Workspace w;
+    w.input = "phantom:patella";
+    w.options.sewing.maxGapMm = 4.5;
+    const std::filesystem::path workspace = dir.filePath("w.json").toStdString();
+    saveWorkspace(w, workspace);
+    QProcess viewer;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("FRAGMESH_AUTOSAVE_SECONDS", "1");
+    viewer.setProcessEnvironment(env);
+    viewer.start(FRAGMESH_GUI_BINARY, {"--workspace", QString::fromStdString(workspace.string())});
+    QVERIFY(viewer.waitForStarted());
+    const QString left = Autosave::folder() + QString("/autosave-%1.json").arg(viewer.processId());
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(left), 60000);
+    viewer.kill();
+    QVERIFY(viewer.waitForFinished());
+    QCOMPARE(Autosave::orphans(), QStringList({left}));
+
+    QCOMPARE(window_->controller().options().sewing.maxGapMm, SewingOptions{}.maxGapMm);
+    qputenv("FRAGMESH_RECOVERY", "restore");
+    window_->offerRecovery();
+    qunsetenv("FRAGMESH_RECOVERY");
+    QCOMPARE(window_->controller().options().sewing.maxGapMm, 4.5);
+    QVERIFY(window_->controller().waitForIdle());
+    QCOMPARE(window_->document().input(), QString("phantom:patella"));
+    QCOMPARE(window_->document().pipeline().options().sewing.maxGapMm, 4.5);
+    QVERIFY(window_->document().hasResults());
+    QVERIFY(!QFile::exists(left));
+    QVERIFY(Autosave::orphans().isEmpty());
   }
 
   void recentFilesOrderAndDedupe() {
