@@ -144,6 +144,13 @@ class Sewer {
   /// @p tris, intersect.
   std::size_t countCrossings(const std::vector<Triangle>& tris, int k) const;
   void registerTriangle(std::size_t index);
+  /// Whether candidate @p t may not join a slice pair holding @p u: they intersect beyond what
+  /// they share, or @p t repeats @p u's corners (a double cover), or @p t is degenerate (zero
+  /// area: never a valid triangle). A degenerate @p u is the validators' to count.
+  bool crosses(const Triangle& t, const Triangle& u) const;
+  /// Fills of one job may recurse through nested saddles, each trying several bridges: past
+  /// this many fillHole calls a job gives up (its hole is left for the fallback).
+  std::size_t fillBudget_ = 0;
 
   const PointCloud& cloud_;
   const TetraTree& tree_;
@@ -177,14 +184,13 @@ bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
     if (it != slabIndex_.end())
       for (std::size_t u : it->second) {
         const Triangle& tu = result_.soup.triangles[u];
-        if (ba.intersects(box(tu)) && trianglesIntersect(positions_, tris[a], tu)) return true;
+        if (ba.intersects(box(tu)) && crosses(tris[a], tu)) return true;
       }
     for (std::size_t b = a + 1; b < tris.size(); ++b)
-      if (ba.intersects(box(tris[b])) && trianglesIntersect(positions_, tris[a], tris[b]))
-        return true;
+      if (ba.intersects(box(tris[b])) && crosses(tris[a], tris[b])) return true;
     if (pending_)
       for (const Triangle& tp : *pending_)
-        if (ba.intersects(box(tp)) && trianglesIntersect(positions_, tris[a], tp)) return true;
+        if (ba.intersects(box(tp)) && crosses(tris[a], tp)) return true;
   }
   return false;
 }
@@ -202,12 +208,21 @@ std::size_t Sewer::countCrossings(const std::vector<Triangle>& tris, int k) cons
     if (it != slabIndex_.end())
       for (std::size_t u : it->second) {
         const Triangle& tu = result_.soup.triangles[u];
-        if (ba.intersects(box(tu)) && trianglesIntersect(positions_, tris[a], tu)) ++n;
+        if (ba.intersects(box(tu)) && crosses(tris[a], tu)) ++n;
       }
     for (std::size_t b = a + 1; b < tris.size(); ++b)
-      if (ba.intersects(box(tris[b])) && trianglesIntersect(positions_, tris[a], tris[b])) ++n;
+      if (ba.intersects(box(tris[b])) && crosses(tris[a], tris[b])) ++n;
   }
   return n;
+}
+
+bool Sewer::crosses(const Triangle& t, const Triangle& u) const {
+  Triangle a = t, b = u;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  if (a == b || isDegenerate(positions_, t)) return true;
+  if (isDegenerate(positions_, u)) return false;
+  return trianglesIntersect(positions_, t, u);
 }
 
 void Sewer::registerTriangle(std::size_t index) {
@@ -308,7 +323,7 @@ void Sewer::prunePatches() {
         const std::size_t ra = members[a], rb = members[b];
         if (boxes[rb].min().x() > boxes[ra].max().x()) break;
         if (!boxes[ra].intersects(boxes[rb])) continue;
-        if (trianglesIntersect(positions_, tri(ra), tri(rb))) bad[ra] = bad[rb] = 1;
+        if (crosses(tri(ra), tri(rb))) bad[ra] = bad[rb] = 1;
       }
   }
 
@@ -367,7 +382,7 @@ std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const Po
     const Eigen::AlignedBox3d bt = box(t);
     double cost = 0.0;
     for (const auto& [b, u] : near)
-      if (bt.intersects(b) && trianglesIntersect(positions_, t, u)) {
+      if (bt.intersects(b) && crosses(t, u)) {
         if (forbid) return kInf;
         cost += kCrossingCost;
       }
@@ -430,6 +445,8 @@ void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
 
 bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                      std::vector<std::vector<PointId>>& polylines, bool& branched) {
+  if (fillBudget_ == 0) return false;
+  --fillBudget_;
   const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
   if (runs.size() < 2) return false;
   auto existsFn = [this](PointId a, PointId b) { return exists(a, b); };
@@ -549,10 +566,13 @@ void Sewer::runJob(const Job& job) {
     bool branched = false;
     strict_ = true;
     pending_ = &tris;
+    constexpr std::size_t kFillBudget = 2000;
+    fillBudget_ = kFillBudget;
     bool filled = fillHole(job.loop, job.slice, tris, polylines, branched);
     if (!filled) {
       // No crossing-free tiling: close the gap anyway (a hole is worse), and count it.
       strict_ = false;
+      fillBudget_ = kFillBudget;
       tris.clear();
       polylines.clear();
       filled = fillHole(job.loop, job.slice, tris, polylines, branched);
