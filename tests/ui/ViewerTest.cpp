@@ -171,29 +171,50 @@ class ViewerTest : public QObject {
     QVERIFY(tree.node(leaf).isLeaf());
 
     view.setIsolate(true);
+    // The cone's own triangles, and the seams made above it (up to the root: neighbour seams,
+    // caps) with a vertex among the cone's points.
+    auto expectedFor = [&](NodeId node) {
+      auto within = [&](NodeId n, NodeId ancestor) {
+        for (; n != kNoNode; n = tree.node(n).parent)
+          if (n == ancestor) return true;
+        return false;
+      };
+      std::vector<std::size_t> own, seams;
+      for (std::size_t t = 0; t < soup.size(); ++t) {
+        if (soup.cone[t] < 0) continue;
+        const NodeId made = NodeId(soup.cone[t]);
+        bool touches = false;
+        for (PointId p : soup.triangles[t]) touches |= within(tree.leafOf(p), node);
+        if (within(made, node))
+          own.push_back(t);
+        else if (within(node, made) && touches)
+          seams.push_back(t);
+      }
+      return std::make_pair(own, seams);
+    };
+    const auto [own, seams] = expectedFor(leaf);
     std::vector<std::size_t> expected;
     for (std::size_t t = 0; t < soup.size(); ++t)
       if (soup.cone[t] == int(leaf)) expected.push_back(t);
+    QCOMPARE(own, expected);  // a leaf has nothing below it
     QVERIFY(!expected.empty());
-    QCOMPARE(view.isolated(), expected);
-    QCOMPARE(view.shownCount(Layer::Mesh), expected.size());
+    QVERIFY(!seams.empty());
+    std::vector<std::size_t> shown = own;
+    shown.insert(shown.end(), seams.begin(), seams.end());
+    std::sort(shown.begin(), shown.end());
+    QCOMPARE(view.isolated(), shown);
+    QCOMPARE(view.shownCount(Layer::Mesh), shown.size());
 
-    // One level up: every triangle made in the parent cone or any of its descendants.
+    // One level up: every triangle made in the parent cone or below, and the seams above it.
     view.setLod(1);
     const NodeId parent = tree.node(leaf).level > 1 ? tree.node(leaf).parent : leaf;
     QCOMPARE(view.selectedNode(), parent);
-    std::vector<std::size_t> wider;
-    for (std::size_t t = 0; t < soup.size(); ++t) {
-      for (NodeId n = NodeId(soup.cone[t]); soup.cone[t] >= 0 && n != kNoNode;
-           n = tree.node(n).parent) {
-        if (n == parent) {
-          wider.push_back(t);
-          break;
-        }
-      }
-    }
+    const auto [ownWider, seamsWider] = expectedFor(parent);
+    std::vector<std::size_t> wider = ownWider;
+    wider.insert(wider.end(), seamsWider.begin(), seamsWider.end());
+    std::sort(wider.begin(), wider.end());
     QCOMPARE(view.isolated(), wider);
-    QVERIFY(wider.size() >= expected.size());
+    QVERIFY(ownWider.size() >= own.size());
     view.setLod(0);
     view.setIsolate(false);
     QCOMPARE(view.shownCount(Layer::Mesh), soup.size());
