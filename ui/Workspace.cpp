@@ -72,7 +72,14 @@ Workspace loadWorkspace(const std::filesystem::path& path) {
       setParameter(w.options, *p, value.get<double>());
     }
     w.layers = j.value("layers", std::map<std::string, bool>{});
-    w.coneLevel = j.value("cone_level", 1);
+    const json level = j.value("cone_level", json(1));
+    // A tetra-tree is never deeper than a few dozen levels; anything else is not a level (and a
+    // float such as 1e300 must not reach an int conversion).
+    if (!level.is_number_integer() || level.get<std::int64_t>() < 0 ||
+        level.get<std::int64_t>() > 64)
+      throw InputError(path.string() +
+                       ": \"cone_level\" must be a whole number from 0 to 64, not " + level.dump());
+    w.coneLevel = static_cast<int>(level.get<std::int64_t>());
     if (j.contains("camera")) {
       const json& c = j["camera"];
       CameraState cam;
