@@ -30,7 +30,8 @@ install(FILES ${man_gz} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 # Debian keeps a package's documents under its package name (GNUInstallDirs would use FragMesh).
 set(docdir ${CMAKE_INSTALL_DATADIR}/doc/fragmesh)
-install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${docdir})
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/copyright
+  DESTINATION ${docdir})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${docdir} FILES_MATCHING
   PATTERN "*.md" PATTERN "*.png")
 

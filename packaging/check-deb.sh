@@ -47,6 +47,7 @@ expected=(
   ./usr/bin/fragmesh-cli
   ./usr/share/man/man1/fragmesh-cli.1.gz
   ./usr/share/doc/fragmesh/README.md
+  ./usr/share/doc/fragmesh/copyright
   ./usr/share/doc/fragmesh/user-guide.md
   ./usr/share/doc/fragmesh/method.md
   ./usr/share/doc/fragmesh/formats.md

@@ -2,6 +2,7 @@
 <component type="desktop-application">
   <id>org.fragmesh.FragMesh</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>Apache-2.0</project_license>
   <name>FragMesh</name>
   <summary>Closed triangle meshes of bone fragments from CT</summary>
   <description>
