@@ -211,7 +211,11 @@ void SliceView::paintCrossings(QPainter& painter, const QRectF& target, double d
     for (const PlaneCrossing& c : crossings) {
       const QPointF centre(target.left() + (c.u + 0.5) * du,
                            target.top() + (nz - 1 - c.slice + 0.5) * dv);
-      painter.drawLine(centre - QPointF(0, tick / 2), centre + QPointF(0, tick / 2));
+      // QPainter draws nothing for a zero-length line; a point takes the round pen's dot.
+      if (tick < 0.5)
+        painter.drawPoint(centre);
+      else
+        painter.drawLine(centre - QPointF(0, tick / 2), centre + QPointF(0, tick / 2));
     }
   };
   painter.setRenderHint(QPainter::Antialiasing, true);

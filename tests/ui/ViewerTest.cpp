@@ -451,6 +451,26 @@ class ViewerTest : public QObject {
     QVERIFY(!slices.shownCrossings().at(0).second.empty());
     const QString why = checkAgainstBaseline(slices.grab().toImage(), "slices-coronal");
     QVERIFY2(why.isEmpty(), qPrintable(why));
+
+    // Slices thinner on screen than the pen still show their crossings (as dots).
+    auto colourPixels = [&] {
+      const QImage image = slices.grab().toImage().convertToFormat(QImage::Format_RGB32);
+      const QColor c = window_->document().style(0).color.lighter(130);
+      int n = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+          const QColor p = image.pixelColor(x, y);
+          n += std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) +
+                   std::abs(p.blue() - c.blue()) <
+               30;
+        }
+      return n;
+    };
+    QVERIFY(colourPixels() > 50);
+    slices.setFixedSize(360, 100);
+    QApplication::processEvents();
+    QVERIFY(colourPixels() > 20);
+    slices.setFixedSize(360, 360);
     slices.setAxis(SliceAxis::Axial);
   }
 
