@@ -23,6 +23,10 @@ std::string describe(int error) {
       return "the disk is full (" + std::string(std::strerror(error)) + ")";
     case EDQUOT:
       return "the disk quota is exceeded (" + std::string(std::strerror(error)) + ")";
+    case EFBIG:
+      return "the file would be larger than this file system or the process's file size limit "
+             "allows (" +
+             std::string(std::strerror(error)) + "): free space, or write elsewhere";
     case EACCES:
     case EPERM:
       return "permission denied: choose a folder you can write to";

@@ -23,10 +23,11 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& args) {
+Result run(const std::string& args, const std::string& shellPrefix = "") {
   Result r;
   // timeout: a hang is a failure too.
-  const std::string command = "timeout 120 " + std::string(FRAGMESH_CLI) + " " + args + " 2>&1";
+  const std::string command =
+      shellPrefix + "timeout 120 " + std::string(FRAGMESH_CLI) + " " + args + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   std::array<char, 4096> buffer;
   while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
@@ -57,6 +58,7 @@ struct Case {
   std::function<std::string(const fs::path& dir)> make;  ///< builds the input, returns CLI args
   std::string expect;                                    ///< part of the message
   int code = 1;
+  std::string shellPrefix = "";  ///< shell commands run before the CLI (limits)
 };
 
 std::vector<Case> cases() {
@@ -260,6 +262,12 @@ std::vector<Case> cases() {
          return "mesh phantom:patella --quiet --out " + (d / "file-not-folder" / "sub").string();
        },
        "file-not-folder"},
+      // A full disk, simulated: writes past the file size limit fail (EFBIG) the way they fail
+      // with ENOSPC on a full disk, once SIGXFSZ is ignored (an ignored signal stays ignored
+      // across exec). 100 blocks are far less than the patella's 400 kB STL.
+      {"full disk while exporting",
+       [](const fs::path& d) { return "mesh phantom:patella --quiet --out " + (d / "o").string(); },
+       "File too large", 1, "trap '' XFSZ; ulimit -f 100; "},
       {"report into a missing folder",
        [](const fs::path& d) {
          return "mesh phantom:patella --quiet --out " + (d / "o").string() + " --report " +
@@ -293,7 +301,7 @@ TEST_P(MalformedInput, FailsCleanlyWithAMessage) {
   if (c.name == "unknown DICOM series" &&
       !fs::exists(fs::path(FRAGMESH_DATA_DIR) / "abdomen-dicom"))
     GTEST_SKIP() << "needs ../shared/data/abdomen-dicom";
-  const Result r = run(c.make(dir));
+  const Result r = run(c.make(dir), c.shellPrefix);
   EXPECT_FALSE(r.signalled) << c.name << ": crashed or hung\n" << r.output;
   EXPECT_NE(r.code, 0) << c.name << "\n" << r.output;
   if (c.code != 0) {
@@ -303,9 +311,14 @@ TEST_P(MalformedInput, FailsCleanlyWithAMessage) {
   EXPECT_NE(r.output.find(c.expect), std::string::npos)
       << c.name << ": message should name '" << c.expect << "':\n"
       << r.output;
-  // Nothing half-written: no temporary left anywhere under the case's folder.
-  for (const auto& e : fs::recursive_directory_iterator(dir))
+  // Nothing half-written: no temporary left anywhere under the case's folder, and a failed
+  // export leaves no mesh file at all.
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().find(".part"), std::string::npos) << e.path();
+    if (c.name == "full disk while exporting") {
+      EXPECT_FALSE(e.is_regular_file()) << e.path();
+    }
+  }
   fs::remove_all(dir);
 }
 
