@@ -25,6 +25,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -520,6 +521,11 @@ void MainWindow::saveModeScreenshots(const std::filesystem::path& folder) {
   layerPanel_->refresh();
   shoot3d("sewing-replay.png");
   only({Layer::Mesh, Layer::MarchingCubes});
+  // Marching cubes runs in a worker: wait for its surfaces before framing and shooting them.
+  QElapsedTimer mcTimer;
+  mcTimer.start();
+  while (meshView_->mcPending() && mcTimer.elapsed() < 600000)
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
   meshView_->resetCamera();
   layerPanel_->refresh();
   shoot3d("marching-cubes.png");
