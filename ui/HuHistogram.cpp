@@ -5,6 +5,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QThread>
 
 #include <algorithm>
 #include <cmath>
@@ -43,25 +44,53 @@ HuHistogram::HuHistogram(Controller& controller, QWidget* parent)
   connect(&controller_, &Controller::optionsChanged, this, [this] { update(); });
 }
 
+HuHistogram::~HuHistogram() {
+  if (worker_) worker_->wait();
+}
+
 void HuHistogram::takeStudy() {
   ct_ = controller_.document().pipeline().study().ct;
   counts_.clear();
-  if (ct_) {
-    // The threshold's own range bounds the axis: air below -1000 and metal above 4000 say
-    // nothing about where bone starts.
-    const Parameter& p = thresholdParameter();
-    const auto [lo, hi] = voxelRange(*ct_);
-    loHu_ = std::max(p.min, std::floor(double(lo) / binHu_) * binHu_);
-    hiHu_ = std::min(p.max, std::ceil(double(hi) / binHu_) * binHu_ + binHu_);
-    if (hiHu_ <= loHu_) hiHu_ = loHu_ + binHu_;
-    counts_.assign(std::size_t((hiHu_ - loHu_) / binHu_), 0);
-    const float* v = ct_->GetBufferPointer();
-    const std::size_t n = ct_->GetLargestPossibleRegion().GetNumberOfPixels();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double bin = std::floor((double(v[i]) - loHu_) / binHu_);
-      if (bin >= 0 && bin < double(counts_.size())) ++counts_[std::size_t(bin)];
-    }
+  update();
+  if (ct_ && !worker_) startCounting();  // a running count starts again when it is done
+}
+
+void HuHistogram::startCounting() {
+  counting_ = ct_;
+  result_ = std::make_shared<Counts>();
+  // The threshold's own range bounds the axis: air below -1000 and metal above 4000 say nothing
+  // about where bone starts.
+  const Parameter& p = thresholdParameter();
+  worker_ =
+      QThread::create([ct = counting_, out = result_, bin = binHu_, min = p.min, max = p.max] {
+        const auto [lo, hi] = voxelRange(*ct);
+        out->loHu = std::max(min, std::floor(double(lo) / bin) * bin);
+        out->hiHu = std::min(max, std::ceil(double(hi) / bin) * bin + bin);
+        if (out->hiHu <= out->loHu) out->hiHu = out->loHu + bin;
+        out->counts.assign(std::size_t((out->hiHu - out->loHu) / bin), 0);
+        const float* v = ct->GetBufferPointer();
+        const std::size_t n = ct->GetLargestPossibleRegion().GetNumberOfPixels();
+        for (std::size_t i = 0; i < n; ++i) {
+          const double b = std::floor((double(v[i]) - out->loHu) / bin);
+          if (b >= 0 && b < double(out->counts.size())) ++out->counts[std::size_t(b)];
+        }
+      });
+  connect(worker_, &QThread::finished, this, &HuHistogram::countingFinished);
+  worker_->start();
+}
+
+void HuHistogram::countingFinished() {
+  worker_->deleteLater();
+  worker_ = nullptr;
+  if (counting_ != ct_) {
+    counting_ = nullptr;
+    if (ct_) startCounting();  // the study changed meanwhile
+    return;
   }
+  loHu_ = result_->loHu;
+  hiHu_ = result_->hiHu;
+  counts_ = std::move(result_->counts);
+  result_.reset();
   update();
 }
 

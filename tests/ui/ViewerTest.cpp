@@ -477,7 +477,7 @@ class ViewerTest : public QObject {
   void histogramDragSetsThreshold() {
     HuHistogram& histogram = window_->histogram();
     QVERIFY(histogram.isVisible());
-    QVERIFY(!histogram.counts().empty());
+    QTRY_VERIFY(!histogram.counts().empty());  // counted in a worker
     // Every voxel within the threshold's range (-1000 .. 4000 HU) is counted once; air below
     // -1000 HU is left out.
     std::size_t counted = 0, expected = 0;
