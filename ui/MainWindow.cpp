@@ -533,9 +533,12 @@ void MainWindow::saveModeScreenshots(const std::filesystem::path& folder) {
   meshView_->resetCamera();
   const auto& pieces = document_.pipeline().pieces();
   if (!pieces.empty()) {
-    const TetraTree& tree = pieces[0]->tree();
-    // The leaf facing the camera (anterior, -y): what a click in the middle of the view picks.
-    meshView_->selectCone(0, tree.leafForDirection(Vec3(0, -1, 0)));
+    // What a click in the middle of the view picks; where that misses (a gap between the
+    // fragments), the first fragment's leaf facing the camera (anterior, -y).
+    const VtkWidget& vtk = *meshView_->vtkWidget();
+    const double scale = vtk.devicePixelRatioF();
+    if (!meshView_->pickAt(int(vtk.width() * scale / 2), int(vtk.height() * scale / 2)))
+      meshView_->selectCone(0, pieces[0]->tree().leafForDirection(Vec3(0, -1, 0)));
     meshView_->setIsolate(true);
     layerPanel_->refresh();
     shoot3d("isolate.png");
