@@ -375,6 +375,14 @@ std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const Po
   if (pending_)  // the strips this fill made already (the other side of a saddle's bridge)
     for (const Triangle& tp : *pending_)
       if (const Eigen::AlignedBox3d b = box(tp); b.intersects(reach)) near.emplace_back(b, tp);
+  // The tiling evaluates about 2 n m candidate triangles, each against every nearby slab
+  // triangle with exact predicates. Past this many tests (a wide hole in a crowded slice pair)
+  // the tiling goes by area alone and is checked for crossings once, afterwards (fillHole).
+  constexpr double kMaxCrossingTests = 2e7;
+  if (2.0 * static_cast<double>(lower.size()) * static_cast<double>(upper.size()) *
+          static_cast<double>(near.size()) >
+      kMaxCrossingTests)
+    return nullptr;
   // Far above any strip's area (mm^2): one crossing fewer always wins.
   constexpr double kCrossingCost = 1e9;
   constexpr double kInf = std::numeric_limits<double>::infinity();
