@@ -165,6 +165,9 @@ typename Image::Pointer readVolume(const fs::path& path, const LoadOptions& opti
 std::pair<float, float> valueRange(const HuImage& image) {
   auto calc = itk::MinimumMaximumImageCalculator<HuImage>::New();
   calc->SetImage(&image);
+  // The whole grid: a pipeline leaves the image's requested region narrowed to what it last
+  // read (the patella's range came out -77 HU instead of -1089).
+  calc->SetRegion(image.GetLargestPossibleRegion());
   calc->Compute();
   return {calc->GetMinimum(), calc->GetMaximum()};
 }
