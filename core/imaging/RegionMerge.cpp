@@ -78,8 +78,7 @@ std::size_t mergeByContact(LabelImage& regions, double minContact) {
   std::priority_queue<Pair> queue;
   auto push = [&](int a, int b) {
     if (a > b) std::swap(a, b);
-    const double ratio =
-        contactRatio(g.sharedMm2[a][b], std::min(g.volumeMm3[a], g.volumeMm3[b]));
+    const double ratio = contactRatio(g.sharedMm2[a][b], std::min(g.volumeMm3[a], g.volumeMm3[b]));
     queue.emplace(ratio, -a, -b, generation[a], generation[b]);
   };
   for (int a = 1; a < labels; ++a)

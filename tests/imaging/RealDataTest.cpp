@@ -13,11 +13,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <string>
-#include <thread>
 #include <filesystem>
 #include <map>
 #include <set>
+#include <string>
+#include <thread>
 
 namespace fm {
 namespace {
