@@ -77,6 +77,13 @@ std::vector<std::vector<PointId>> sliceRuns(const PointCloud& cloud,
   return runs;
 }
 
+/// The lowest and highest slice a triangle touches: (k, k + 1) for a slice-pair triangle, (k, k)
+/// for a flat one (a cap).
+std::pair<int, int> sliceRange(const PointCloud& cloud, const Triangle& t) {
+  return {std::min({cloud[t[0]].slice, cloud[t[1]].slice, cloud[t[2]].slice}),
+          std::max({cloud[t[0]].slice, cloud[t[1]].slice, cloud[t[2]].slice})};
+}
+
 double distanceMm(const PointCloud& cloud, PointId a, PointId b) {
   return (cloud[a].position - cloud[b].position).norm();
 }
@@ -227,8 +234,7 @@ bool Sewer::crosses(const Triangle& t, const Triangle& u) const {
 
 void Sewer::registerTriangle(std::size_t index) {
   const Triangle& t = result_.soup.triangles[index];
-  const int lo = std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
-  const int hi = std::max({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
+  const auto [lo, hi] = sliceRange(cloud_, t);
   if (hi == lo) {  // a cap or a flat fallback triangle touches both pairs of its slice
     slabIndex_[lo - 1].push_back(index);
     slabIndex_[lo].push_back(index);
@@ -257,8 +263,7 @@ void Sewer::collectPatches(const std::vector<LeafPatches>& patchesPerLeaf) {
   prunePatches();
   for (std::size_t p = 0; p < patchTriangles_.size(); ++p)
     for (const Triangle& t : patchTriangles_[p]) {
-      const int lo = std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
-      const int hi = std::max({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice});
+      const auto [lo, hi] = sliceRange(cloud_, t);
       if (hi != lo + 1) continue;  // not a slice-pair triangle: left out of hole finding
       slabTriangles_[lo].push_back(t);
       slabOwners_[lo].push_back(static_cast<int>(p));
@@ -309,7 +314,7 @@ void Sewer::prunePatches() {
   std::map<int, std::vector<std::size_t>> perSlab;
   for (std::size_t r = 0; r < refs.size(); ++r) {
     const Triangle& t = tri(r);
-    perSlab[std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice})].push_back(r);
+    perSlab[sliceRange(cloud_, t).first].push_back(r);
   }
   std::vector<Eigen::AlignedBox3d> boxes(refs.size());
   for (std::size_t r = 0; r < refs.size(); ++r)
@@ -778,17 +783,16 @@ bool Sewer::repairRound(int round) {
   // triangle around it, so the re-traced hole passes it once and the new fill gives it one fan.
   // Flat triangles (caps) stay: their partners are taken out instead.
   const std::vector<Triangle>& tris = result_.soup.triangles;
-  auto sliceRange = [&](const Triangle& t) {
-    return std::pair(std::min({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice}),
-                     std::max({cloud_[t[0]].slice, cloud_[t[1]].slice, cloud_[t[2]].slice}));
-  };
+  // Each triangle's slices, once: the growth below asks for them per neighbour.
+  std::vector<std::pair<int, int>> slices(tris.size());
+  for (std::size_t t = 0; t < tris.size(); ++t) slices[t] = sliceRange(cloud_, tris[t]);
   std::vector<char> drop(tris.size(), 0);
   std::size_t defects = 0;
   std::set<int> flatSteps;
   for (const auto& [a, b] : selfIntersectingPairs(positions_, tris)) {
     ++defects;
-    const bool flatA = sliceRange(tris[a]).first == sliceRange(tris[a]).second;
-    const bool flatB = sliceRange(tris[b]).first == sliceRange(tris[b]).second;
+    const bool flatA = slices[a].first == slices[a].second;
+    const bool flatB = slices[b].first == slices[b].second;
     if (flatA && flatB) {
       // Two flat fills over one polygon (a contour closed on both of its sides): both go, and
       // the contour is joined to whatever faces it, or capped once.
@@ -802,7 +806,7 @@ bool Sewer::repairRound(int round) {
   for (int step : flatSteps)
     for (std::size_t t = result_.steps[static_cast<std::size_t>(step)].begin;
          t < result_.steps[static_cast<std::size_t>(step)].end; ++t)
-      if (sliceRange(tris[t]).first == sliceRange(tris[t]).second) drop[t] = 1;
+      if (slices[t].first == slices[t].second) drop[t] = 1;
   const std::vector<PointId> pinched = nonManifoldVertices(tris);
   defects += pinched.size();
   if (defects == 0) return true;
@@ -814,7 +818,7 @@ bool Sewer::repairRound(int round) {
   {
     std::unordered_set<PointId> pin(pinched.begin(), pinched.end());
     for (std::size_t t = 0; t < tris.size(); ++t) {
-      const auto [lo, hi] = sliceRange(tris[t]);
+      const auto [lo, hi] = slices[t];
       if (hi > lo && (pin.count(tris[t][0]) || pin.count(tris[t][1]) || pin.count(tris[t][2])))
         drop[t] = 1;
     }
@@ -822,23 +826,23 @@ bool Sewer::repairRound(int round) {
   // Grow through shared vertices, within the slice pair.
   std::unordered_map<PointId, std::vector<std::size_t>> around;
   for (std::size_t t = 0; t < tris.size(); ++t)
-    if (const auto [lo, hi] = sliceRange(tris[t]); hi > lo)
+    if (const auto [lo, hi] = slices[t]; hi > lo)
       for (PointId v : tris[t]) around[v].push_back(t);
   for (int ring = 0; ring <= round; ++ring) {
     std::vector<char> grown = drop;
     for (std::size_t t = 0; t < tris.size(); ++t) {
       if (!drop[t]) continue;
-      const int lo = sliceRange(tris[t]).first;
+      const int lo = slices[t].first;
       for (PointId v : tris[t])
         for (std::size_t u : around[v])
-          if (sliceRange(tris[u]).first == lo) grown[u] = 1;
+          if (slices[u].first == lo) grown[u] = 1;
     }
     drop = std::move(grown);
   }
   std::set<int> slabs;
   for (std::size_t t = 0; t < tris.size(); ++t)
     if (drop[t]) {
-      const auto [lo, hi] = sliceRange(tris[t]);
+      const auto [lo, hi] = slices[t];
       for (int k = lo; k < hi; ++k) slabs.insert(k);
       if (lo == hi) {  // a flat fill closes one side or the other of its slice
         slabs.insert(lo - 1);
@@ -853,7 +857,7 @@ bool Sewer::repairRound(int round) {
     std::vector<Triangle> slab;
     if (auto it = slabIndex_.find(k); it != slabIndex_.end())
       for (std::size_t u : it->second) {
-        const auto [lo, hi] = sliceRange(result_.soup.triangles[u]);
+        const auto [lo, hi] = sliceRange(cloud_, result_.soup.triangles[u]);
         if (lo == k && hi == k + 1) slab.push_back(result_.soup.triangles[u]);
       }
     const std::vector<int> owners(slab.size(), -1);
