@@ -112,12 +112,8 @@ int sign(double v) {
   return (v > 0) - (v < 0);
 }
 
-// det [a - d; b - d; c - d], exactly.
-int orient3dExact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  // Four points on one axis plane (one slice of an axis-aligned scan) give a zero column.
-  for (int k = 0; k < 3; ++k) {
-    if (a[k] == d[k] && b[k] == d[k] && c[k] == d[k]) return 0;
-  }
+// det [a - d; b - d; c - d], exactly, with floating-point expansions throughout.
+int orient3dExpansion(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   Expansion adx, ady, adz, bdx, bdy, bdz, cdx, cdy, cdz;
   difference(a.x(), d.x(), adx);
   difference(a.y(), d.y(), ady);
@@ -141,6 +137,64 @@ int orient3dExact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   return sign(det);
 }
 
+// Sign of (p - q) x (r - s) in the plane of coordinates (u, v), exactly.
+int crossOfDifferences(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s, int u, int v) {
+  const double pqu = p[u] - q[u], pqv = p[v] - q[v], rsu = r[u] - s[u], rsv = r[v] - s[v];
+  const double left = pqu * rsv, right = pqv * rsu;
+  const double det = left - right;
+  // Each factor carries one rounding of a difference: a relative error of 3 + O(eps) epsilons
+  // per product, as orient2d's bound.
+  if (std::abs(det) > kOrient2dBound * (std::abs(left) + std::abs(right))) return sign(det);
+  Expansion epu, epv, ersu, ersv, exact;
+  difference(p[u], q[u], epu);
+  difference(p[v], q[v], epv);
+  difference(r[u], s[u], ersu);
+  difference(r[v], s[v], ersv);
+  crossTerm(epu, ersv, epv, ersu, exact);
+  return sign(exact);
+}
+
+int orient2dAxes(const Vec3& a, const Vec3& b, const Vec3& c, int u, int v) {
+  return orient2d({a[u], a[v]}, {b[u], b[v]}, {c[u], c[v]});
+}
+
+// det [a - d; b - d; c - d] when the four points lie on at most two planes normal to axis k
+// (two slices of an axis-aligned scan: the case of every slab triangle). Expanding along that
+// column, whose entries are 0 or one value h, leaves a 2D determinant over the other two axes:
+// an orient2d, or a cross product of two differences. Returns 2 when the points span more than
+// two such planes.
+int orient3dOnTwoPlanes(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, int k) {
+  const double t = d[k];
+  const bool ea = a[k] != t, eb = b[k] != t, ec = c[k] != t;
+  const int off = ea + eb + ec;
+  if (off == 0) return 0;
+  // The nonzero entries must be equal: the off-plane points on one second plane.
+  const double level = ea ? a[k] : (eb ? b[k] : c[k]);
+  if ((ea && a[k] != level) || (eb && b[k] != level) || (ec && c[k] != level)) return 2;
+  const int h = level > t ? 1 : -1;  // sign of the column's nonzero entry
+  // (u, v, k) is a cyclic order of the axes, so the determinant keeps its sign.
+  const int u = (k + 1) % 3, v = (k + 2) % 3;
+  if (off == 3) return h * orient2dAxes(a, b, c, u, v);
+  if (off == 1) {
+    if (ec) return h * orient2dAxes(a, b, d, u, v);
+    if (ea) return h * orient2dAxes(b, c, d, u, v);
+    return -h * orient2dAxes(a, c, d, u, v);
+  }
+  if (!ec) return h * crossOfDifferences(b, a, c, d, u, v);
+  if (!eb) return h * crossOfDifferences(b, d, c, a, u, v);
+  return h * crossOfDifferences(a, d, b, c, u, v);
+}
+
+// det [a - d; b - d; c - d], exactly. Slab configurations (the common case: contour points of
+// two consecutive slices) reduce to 2D determinants; anything else takes the full expansion.
+int orient3dExact(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  for (int k = 2; k >= 0; --k) {  // the slice axis first: k for an axial scan
+    const int s = orient3dOnTwoPlanes(a, b, c, d, k);
+    if (s != 2) return s;
+  }
+  return orient3dExpansion(a, b, c, d);
+}
+
 // Shewchuk's orient3d: det [a - d; b - d; c - d], positive when d is below the plane of the
 // counter-clockwise (a, b, c).
 int shewchukOrient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
@@ -159,6 +213,12 @@ int shewchukOrient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 }
 
 }  // namespace
+
+namespace detail {
+int orient3dFullExpansion(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return orient3dExpansion(b, c, d, a);
+}
+}  // namespace detail
 
 int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   // det [b - a; c - a; d - a] = ((b - a) x (c - a)) . (d - a).

@@ -23,4 +23,10 @@ int orient2dProjected(const Vec3& a, const Vec3& b, const Vec3& c, int axis);
 /// True when a, b, c are exactly collinear (the triangle has zero area). Exact.
 bool collinear(const Vec3& a, const Vec3& b, const Vec3& c);
 
+namespace detail {
+/// orient3d evaluated with floating-point expansions only (no filter, no shortcut for points on
+/// two axis planes): the reference the tests check the fast paths against.
+int orient3dFullExpansion(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+}  // namespace detail
+
 }  // namespace fm

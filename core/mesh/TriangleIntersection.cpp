@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace fm {
 namespace {
@@ -51,17 +52,29 @@ bool pointInTriangle2(const Plane2& pl, const Vec3& x, const Vec3& a, const Vec3
   return pl.o(a, b, x) * s >= 0 && pl.o(b, c, x) * s >= 0 && pl.o(c, a, x) * s >= 0;
 }
 
+// Closed segment pq against closed triangle abc in a plane.
+bool segmentHitsTriangle2(const Plane2& pl, const Vec3& p, const Vec3& q, const Vec3& a,
+                          const Vec3& b, const Vec3& c) {
+  return pointInTriangle2(pl, p, a, b, c) || pointInTriangle2(pl, q, a, b, c) ||
+         segmentsIntersect2(pl, p, q, a, b) || segmentsIntersect2(pl, p, q, b, c) ||
+         segmentsIntersect2(pl, p, q, c, a);
+}
+
+// Whether the ray from v through r lies in the closed sector of triangle (v, p, q) at v.
+bool inSector2(const Plane2& pl, const Vec3& v, const Vec3& p, const Vec3& q, const Vec3& r) {
+  const bool ccw = pl.o(v, p, q) > 0;
+  const Vec3& lo = ccw ? p : q;
+  const Vec3& hi = ccw ? q : p;
+  return pl.o(v, lo, r) >= 0 && pl.o(v, r, hi) >= 0;
+}
+
 // Closed segment pq against closed triangle abc.
 bool segmentHitsTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
                          const Vec3& c) {
   const int op = orient3d(a, b, c, p), oq = orient3d(a, b, c, q);
   if (op * oq > 0) return false;
-  if (op == 0 && oq == 0) {
-    const Plane2 pl{projectionAxis(a, b, c)};
-    return pointInTriangle2(pl, p, a, b, c) || pointInTriangle2(pl, q, a, b, c) ||
-           segmentsIntersect2(pl, p, q, a, b) || segmentsIntersect2(pl, p, q, b, c) ||
-           segmentsIntersect2(pl, p, q, c, a);
-  }
+  if (op == 0 && oq == 0)
+    return segmentHitsTriangle2(Plane2{projectionAxis(a, b, c)}, p, q, a, b, c);
   // The segment crosses the plane once; the crossing is inside the triangle when line pq passes
   // each edge on the same side (zero: through an edge or a corner).
   const int s1 = orient3d(p, q, a, b), s2 = orient3d(p, q, b, c), s3 = orient3d(p, q, c, a);
@@ -97,13 +110,8 @@ bool sharedVertexIntersect(const Vec3& v, const Vec3& a, const Vec3& b, const Ve
     return segmentHitsTriangle(a, b, v, c, d) || segmentHitsTriangle(c, d, v, a, b);
   }
   const Plane2 pl{projectionAxis(v, a, b)};
-  auto inSector = [&](const Vec3& p, const Vec3& q, const Vec3& r) {
-    const bool ccw = pl.o(v, p, q) > 0;
-    const Vec3& lo = ccw ? p : q;
-    const Vec3& hi = ccw ? q : p;
-    return pl.o(v, lo, r) >= 0 && pl.o(v, r, hi) >= 0;
-  };
-  return inSector(a, b, c) || inSector(a, b, d) || inSector(c, d, a) || inSector(c, d, b);
+  return inSector2(pl, v, a, b, c) || inSector2(pl, v, a, b, d) || inSector2(pl, v, c, d, a) ||
+         inSector2(pl, v, c, d, b);
 }
 
 // Triangles (p, q, a) and (p, q, b) on a common edge: different planes meet only on the edge's
@@ -114,9 +122,87 @@ bool sharedEdgeIntersect(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3
   return pl.o(p, q, a) == pl.o(p, q, b);
 }
 
+// The part of a triangle on a plane x_axis = c that it touches from one side: the corners on it
+// (one, two or all three), their convex hull.
+struct PlanePart {
+  PointId id[3];
+  const Vec3* p[3];
+  int n = 0;
+  bool has(PointId x) const { return std::find(id, id + n, x) != id + n; }
+};
+
+// Whether the closed hulls of parts s and t of one plane (not both triangles) meet beyond the
+// corners they share. Their shared corners are the triangles' shared corners.
+bool planePartsIntersect(const Plane2& pl, const PlanePart& s, const PlanePart& t) {
+  if (s.n > t.n) return planePartsIntersect(pl, t, s);
+  int shared = 0;
+  for (int i = 0; i < s.n; ++i) shared += t.has(s.id[i]);
+  if (shared == s.n) return false;  // s is a face of t: they meet only there
+  const Vec3* const* a = s.p;
+  const Vec3* const* b = t.p;
+  if (s.n == 1) {  // a point, not a corner of t
+    if (t.n == 1) return *a[0] == *b[0];
+    if (t.n == 2) return pl.o(*b[0], *b[1], *a[0]) == 0 && pl.between(*b[0], *b[1], *a[0]);
+    return pointInTriangle2(pl, *a[0], *b[0], *b[1], *b[2]);
+  }
+  // s is a segment.
+  if (shared == 0) {
+    if (t.n == 2) return segmentsIntersect2(pl, *a[0], *a[1], *b[0], *b[1]);
+    return segmentHitsTriangle2(pl, *a[0], *a[1], *b[0], *b[1], *b[2]);
+  }
+  // One shared endpoint v; the segment leaves v towards r. A segment from a corner of a convex
+  // hull meets it beyond that corner exactly when it starts into the hull's cone there.
+  const int vs = t.has(s.id[0]) ? 0 : 1;
+  const Vec3& v = *a[vs];
+  const Vec3& r = *a[1 - vs];
+  int vt = 0;
+  while (t.id[vt] != s.id[vs]) ++vt;
+  if (t.n == 2) {
+    const Vec3& w = *b[1 - vt];
+    return pl.o(v, w, r) == 0 && (pl.between(v, w, r) || pl.between(v, r, w));
+  }
+  return inSector2(pl, v, *b[(vt + 1) % 3], *b[(vt + 2) % 3], r);
+}
+
+// Triangles whose extents along some axis touch at one value c lie on either side of the plane
+// x_axis = c, so they can meet only in it, where each is the hull of its corners on the plane.
+// Neighbouring slab triangles of a CT mesh (slices k - 1, k and k, k + 1) are such pairs, and
+// this 2D test spares their 3D predicates, which are often exactly zero on lattice points.
+// Returns -1 when no axis separates them so (or both lie in the plane).
+int touchingAcrossAPlane(std::span<const Vec3> positions, const Triangle& t, const Triangle& u) {
+  for (int axis = 2; axis >= 0; --axis) {
+    double tlo = HUGE_VAL, thi = -HUGE_VAL, ulo = HUGE_VAL, uhi = -HUGE_VAL;
+    for (int i = 0; i < 3; ++i) {
+      tlo = std::min(tlo, positions[t[i]][axis]);
+      thi = std::max(thi, positions[t[i]][axis]);
+      ulo = std::min(ulo, positions[u[i]][axis]);
+      uhi = std::max(uhi, positions[u[i]][axis]);
+    }
+    if (thi < ulo || uhi < tlo) return 0;
+    if (thi != ulo && uhi != tlo) continue;
+    const double c = thi == ulo ? thi : tlo;
+    PlanePart ps, pu;
+    for (int i = 0; i < 3; ++i) {
+      if (positions[t[i]][axis] == c) ps.id[ps.n] = t[i], ps.p[ps.n++] = &positions[t[i]];
+      if (positions[u[i]][axis] == c) pu.id[pu.n] = u[i], pu.p[pu.n++] = &positions[u[i]];
+    }
+    if (ps.n == 3 && pu.n == 3) return -1;
+    return planePartsIntersect(Plane2{axis}, ps, pu) ? 1 : 0;
+  }
+  return -1;
+}
+
 }  // namespace
 
 bool trianglesIntersect(std::span<const Vec3> positions, const Triangle& t, const Triangle& u) {
+  if (const int touching = touchingAcrossAPlane(positions, t, u); touching >= 0) {
+    return touching == 1;
+  }
+  return detail::trianglesIntersectIn3d(positions, t, u);
+}
+
+namespace detail {
+bool trianglesIntersectIn3d(std::span<const Vec3> positions, const Triangle& t, const Triangle& u) {
   // Position of each corner of t in u (-1: not shared).
   int inU[3];
   int shared = 0;
@@ -148,5 +234,7 @@ bool trianglesIntersect(std::span<const Vec3> positions, const Triangle& t, cons
   }
   return sharedEdgeIntersect(P(t[(i + 1) % 3]), P(t[(i + 2) % 3]), P(t[i]), P(other));
 }
+
+}  // namespace detail
 
 }  // namespace fm

@@ -16,4 +16,10 @@ namespace fm {
 /// Exact: every decision is an exact orientation sign (core/mesh/Predicates.h).
 bool trianglesIntersect(std::span<const Vec3> positions, const Triangle& t, const Triangle& u);
 
+namespace detail {
+/// trianglesIntersect() without its 2D shortcut for triangles touching across an axis plane:
+/// the reference the tests compare the shortcut with.
+bool trianglesIntersectIn3d(std::span<const Vec3> positions, const Triangle& t, const Triangle& u);
+}  // namespace detail
+
 }  // namespace fm

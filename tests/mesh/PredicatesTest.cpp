@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <random>
 
 namespace fm {
 namespace {
@@ -56,6 +59,48 @@ TEST(Predicates, CollinearOnACtGrid) {
   Vec3 off = 4 * a;
   off.z() = std::nextafter(off.z(), 2.0);
   EXPECT_FALSE(collinear(a, 2 * a, off));
+}
+
+// Points of two slices of a CT grid (two planes normal to one axis) in nearly degenerate
+// positions: collinear or parallel up to a few ulps, or exactly, with non-representable
+// spacings. The shortcut for such configurations must give the full expansion's sign in every
+// order of the four points.
+TEST(Predicates, Orient3dOnTwoSlicesMatchesTheFullExpansion) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> ulps(-3, 3), pick(0, 3);
+  auto jitter = [&](double v) {
+    for (int n = ulps(rng); n != 0; n += n > 0 ? -1 : 1) v = std::nextafter(v, n > 0 ? 1e9 : -1e9);
+    return v;
+  };
+  int results[3] = {0, 0, 0};
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int axis = trial % 3, u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const double z0 = 0.8633 * (trial % 17), z1 = z0 + (trial % 2 ? 0.8633 : -1.25);
+    const Vec3 origin(unit(rng), unit(rng), unit(rng)), dir(unit(rng), unit(rng), unit(rng));
+    std::array<Vec3, 4> p;
+    // Which points lie on the second plane: none, one, two or three of them.
+    const int onSecond = pick(rng);
+    for (int i = 0; i < 4; ++i) {
+      Vec3 q = origin + (0.1 + 0.37 * i) * dir;  // on one line
+      if (i == 3 && trial % 4 == 0) q = origin + 0.7 * Vec3(unit(rng), unit(rng), unit(rng));
+      q[u] = jitter(q[u]);
+      q[v] = jitter(q[v]);
+      q[axis] = i < onSecond ? z1 : z0;
+      p[i] = q;
+    }
+    std::array<int, 4> order = {0, 1, 2, 3};
+    do {
+      const Vec3 &a = p[order[0]], &b = p[order[1]], &c = p[order[2]], &d = p[order[3]];
+      const int expected = detail::orient3dFullExpansion(a, b, c, d);
+      ASSERT_EQ(expected, orient3d(a, b, c, d)) << "trial " << trial;
+      ++results[expected + 1];
+    } while (std::next_permutation(order.begin(), order.end()));
+  }
+  // Both signs and exact zeros were met.
+  EXPECT_GT(results[0], 1000);
+  EXPECT_GT(results[1], 1000);
+  EXPECT_GT(results[2], 1000);
 }
 
 }  // namespace

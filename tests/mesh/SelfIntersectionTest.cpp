@@ -1,5 +1,6 @@
 #include "core/mesh/SelfIntersection.h"
 
+#include "core/mesh/Predicates.h"
 #include "core/mesh/TriangleIntersection.h"
 #include "core/mesh/Validate.h"
 #include "tests/mesh/MeshFixtures.h"
@@ -227,6 +228,45 @@ TEST(SelfIntersection, CappedCylinderHasNone) {
   // Folding one cap triangle over its neighbour (a vertex pulled across) is caught.
   p[id(0, 100)] = Vec3(p[id(0, 98)].x() - 1, p[id(0, 98)].y() - 5, 0);
   EXPECT_GT(countSelfIntersections(p, soup.triangles), 0u);
+}
+
+// Triangles of neighbouring slabs of a CT grid (slices k - 1, k and k, k + 1, spacing 0.8633 mm
+// in plane, 1.25 mm between slices) meet only on slice k, where trianglesIntersect() decides in
+// 2D. Random lattice triangles in a small box, many sharing corners, must get the 3D test's
+// answer in both argument orders.
+TEST(SelfIntersection, TouchingAcrossASlicePlaneMatchesThe3dTest) {
+  std::vector<Vec3> points;
+  for (int k = 0; k < 3; ++k) {
+    for (int j = 0; j < 4; ++j) {
+      for (int i = 0; i < 4; ++i) points.emplace_back(0.8633 * i, 0.8633 * j, 1.25 * k);
+    }
+  }
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<PointId> pick(0, 15);
+  auto slabTriangle = [&](int lower, bool flat) {
+    Triangle t;
+    for (int c = 0; c < 3; ++c) {
+      const int level = flat ? lower : lower + (c == 0 ? 0 : (c == 1 ? 1 : int(pick(rng) % 2)));
+      t[c] = static_cast<PointId>(16 * level + pick(rng));
+    }
+    return t;
+  };
+  auto degenerate = [&](const Triangle& t) {
+    return t[0] == t[1] || t[1] == t[2] || t[0] == t[2] ||
+           collinear(points[t[0]], points[t[1]], points[t[2]]);
+  };
+  int met = 0, apart = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Triangle t = slabTriangle(1, trial % 5 == 0);  // slices 1, 2 (or a cap on slice 1)
+    const Triangle u = slabTriangle(0, trial % 7 == 0);  // slices 0, 1 (or a cap on slice 0)
+    if (degenerate(t) || degenerate(u)) continue;
+    const bool expected = detail::trianglesIntersectIn3d(points, t, u);
+    ASSERT_EQ(expected, trianglesIntersect(points, t, u)) << "trial " << trial;
+    ASSERT_EQ(expected, trianglesIntersect(points, u, t)) << "trial " << trial;
+    ++(expected ? met : apart);
+  }
+  EXPECT_GT(met, 1000);
+  EXPECT_GT(apart, 1000);
 }
 
 }  // namespace
