@@ -23,8 +23,10 @@ struct Box {
 // cap fan of long thin triangles next to fine slice strips made a uniform grid quadratic).
 class BoxTree {
  public:
-  BoxTree(const std::vector<Box>& boxes, std::vector<std::uint32_t> items)
-      : boxes_(boxes), items_(std::move(items)) {
+  /// Only pairs with at least one item >= @p firstNew are visited (0: every pair).
+  BoxTree(const std::vector<Box>& boxes, std::vector<std::uint32_t> items,
+          std::uint32_t firstNew = 0)
+      : boxes_(boxes), items_(std::move(items)), firstNew_(firstNew) {
     centres_.resize(boxes.size());
     for (std::uint32_t i : items_) centres_[i] = (boxes[i].lo + boxes[i].hi) / 2;
     // No node at all for no items: an empty leaf would read as an inner node (count 0) and the
@@ -47,6 +49,7 @@ class BoxTree {
     Box box{Vec3::Zero(), Vec3::Zero()};
     std::uint32_t first = 0, count = 0;  // leaf: items_[first, first + count)
     std::uint32_t left = 0, right = 0;   // inner node (count == 0)
+    bool fresh = true;                   // holds an item >= firstNew_
   };
 
   std::uint32_t build(std::uint32_t first, std::uint32_t count) {
@@ -57,6 +60,9 @@ class BoxTree {
       box = {box.lo.cwiseMin(boxes_[items_[k]].lo), box.hi.cwiseMax(boxes_[items_[k]].hi)};
     }
     nodes_[index].box = box;
+    nodes_[index].fresh = false;
+    for (std::uint32_t k = first; k < first + count && !nodes_[index].fresh; ++k)
+      nodes_[index].fresh = items_[k] >= firstNew_;
     if (count <= kLeafSize) {
       nodes_[index].first = first;
       nodes_[index].count = count;
@@ -78,6 +84,7 @@ class BoxTree {
   template <typename Visit>
   void descend(std::uint32_t a, std::uint32_t b, Visit& visit) const {
     const Node &na = nodes_[a], &nb = nodes_[b];
+    if (!na.fresh && !nb.fresh) return;
     if (a == b) {
       if (na.count > 0) {
         for (std::uint32_t i = na.first; i < na.first + na.count; ++i) {
@@ -114,6 +121,7 @@ class BoxTree {
 
   template <typename Visit>
   void test(std::uint32_t i, std::uint32_t j, Visit& visit) const {
+    if (std::max(i, j) < firstNew_) return;
     if (boxes_[i].overlaps(boxes_[j])) visit(std::min(i, j), std::max(i, j));
   }
 
@@ -121,6 +129,7 @@ class BoxTree {
   std::vector<std::uint32_t> items_;
   std::vector<Vec3> centres_;
   std::vector<Node> nodes_;
+  std::uint32_t firstNew_ = 0;
 };
 
 bool sameCorners(Triangle a, Triangle b) {
@@ -137,7 +146,7 @@ bool isDegenerate(std::span<const Vec3> positions, const Triangle& t) {
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
-    std::span<const Vec3> positions, std::span<const Triangle> triangles) {
+    std::span<const Vec3> positions, std::span<const Triangle> triangles, std::size_t firstNew) {
   std::vector<std::uint32_t> live;
   std::vector<Box> boxes(triangles.size(), Box{Vec3::Zero(), Vec3::Zero()});
   for (std::size_t i = 0; i < triangles.size(); ++i) {
@@ -148,7 +157,7 @@ std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
     live.push_back(static_cast<std::uint32_t>(i));
   }
   std::vector<std::pair<std::size_t, std::size_t>> result;
-  const BoxTree tree(boxes, std::move(live));
+  const BoxTree tree(boxes, std::move(live), static_cast<std::uint32_t>(firstNew));
   tree.overlappingPairs([&](std::uint32_t i, std::uint32_t j) {
     if (sameCorners(triangles[i], triangles[j])) return;
     if (trianglesIntersect(positions, triangles[i], triangles[j])) result.emplace_back(i, j);

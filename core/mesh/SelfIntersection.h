@@ -14,9 +14,11 @@ namespace fm {
 /// pairs with the same three indices are skipped: they are counted by their own validators.
 /// The broad phase is a bounding-box hierarchy traversed against itself, so the exact test runs
 /// only on pairs whose boxes overlap (each pair once).
+/// With @p firstNew > 0 only pairs with j >= firstNew are found: after triangles were appended
+/// to a surface known to be free of crossings, the ones that involve the new triangles.
 /// Precondition: every index is < positions.size().
 std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
-    std::span<const Vec3> positions, std::span<const Triangle> triangles);
+    std::span<const Vec3> positions, std::span<const Triangle> triangles, std::size_t firstNew = 0);
 
 /// True when @p t repeats an index or its corners are exactly collinear (zero area).
 bool isDegenerate(std::span<const Vec3> positions, const Triangle& t);

@@ -177,6 +177,9 @@ class Sewer {
   std::size_t bridgesTried_ = 6;   ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
   std::optional<SewingResult> best_;  ///< the repair's least defective soup (counts.unrepaired)
+  /// Soup triangles before this index are free of crossings among themselves (the repair's
+  /// last detection saw them all and took out every one involved in a crossing).
+  std::size_t freshFrom_ = 0;
 };
 
 bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
@@ -290,25 +293,36 @@ void Sewer::prunePatches() {
   auto key = [](PointId a, PointId b) {
     return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
   };
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> byHalfEdge, byEdge;
-  std::map<Triangle, std::vector<std::size_t>> byVertices;
+  // Sorted (key, triangle) lists rather than maps of vectors: one allocation each, and the runs
+  // of equal keys are the triangles sharing a half-edge, an edge or all three corners.
+  std::vector<std::pair<std::uint64_t, std::size_t>> byHalfEdge, byEdge;
+  std::vector<std::pair<Triangle, std::size_t>> byVertices;
+  byHalfEdge.reserve(3 * refs.size());
+  byEdge.reserve(3 * refs.size());
+  byVertices.reserve(refs.size());
   for (std::size_t r = 0; r < refs.size(); ++r) {
     const Triangle& t = tri(r);
     for (int e = 0; e < 3; ++e) {
       const PointId a = t[e], b = t[(e + 1) % 3];
-      byHalfEdge[key(a, b)].push_back(r);
-      byEdge[key(std::min(a, b), std::max(a, b))].push_back(r);
+      byHalfEdge.emplace_back(key(a, b), r);
+      byEdge.emplace_back(key(std::min(a, b), std::max(a, b)), r);
     }
     Triangle s = t;
     std::sort(s.begin(), s.end());
-    byVertices[s].push_back(r);
+    byVertices.emplace_back(s, r);
   }
-  for (const auto& [k, users] : byHalfEdge)
-    if (users.size() > 1)
-      for (std::size_t r : users) bad[r] = 1;
-  for (const auto& [k, users] : byVertices)
-    if (users.size() > 1)
-      for (std::size_t r : users) bad[r] = 1;
+  std::sort(byHalfEdge.begin(), byHalfEdge.end());
+  std::sort(byEdge.begin(), byEdge.end());
+  std::sort(byVertices.begin(), byVertices.end());
+  auto markShared = [&](const auto& sorted) {
+    for (std::size_t i = 0, j = 0; i < sorted.size(); i = j) {
+      for (j = i + 1; j < sorted.size() && sorted[j].first == sorted[i].first;) ++j;
+      if (j - i > 1)
+        for (std::size_t m = i; m < j; ++m) bad[sorted[m].second] = 1;
+    }
+  };
+  markShared(byHalfEdge);
+  markShared(byVertices);
 
   // Crossing pairs per slice pair: a sweep over the triangles' boxes along x.
   std::map<int, std::vector<std::size_t>> perSlab;
@@ -342,8 +356,11 @@ void Sewer::prunePatches() {
       const Triangle& t = tri(r);
       for (int e = 0; e < 3; ++e) {
         const PointId a = t[e], b = t[(e + 1) % 3];
-        for (std::size_t u : byEdge[key(std::min(a, b), std::max(a, b))])
-          if (refs[u].patch == refs[r].patch) grown[u] = 1;
+        const std::uint64_t k = key(std::min(a, b), std::max(a, b));
+        for (auto it =
+                 std::lower_bound(byEdge.begin(), byEdge.end(), std::make_pair(k, std::size_t{0}));
+             it != byEdge.end() && it->first == k; ++it)
+          if (refs[it->second].patch == refs[r].patch) grown[it->second] = 1;
       }
     }
     bad = std::move(grown);
@@ -789,7 +806,8 @@ bool Sewer::repairRound(int round) {
   std::vector<char> drop(tris.size(), 0);
   std::size_t defects = 0;
   std::set<int> flatSteps;
-  for (const auto& [a, b] : selfIntersectingPairs(positions_, tris)) {
+  // Triangles before freshFrom_ survived the last round, which found every crossing among them.
+  for (const auto& [a, b] : selfIntersectingPairs(positions_, tris, freshFrom_)) {
     ++defects;
     const bool flatA = slices[a].first == slices[a].second;
     const bool flatB = slices[b].first == slices[b].second;
@@ -823,19 +841,28 @@ bool Sewer::repairRound(int round) {
         drop[t] = 1;
     }
   }
-  // Grow through shared vertices, within the slice pair.
-  std::unordered_map<PointId, std::vector<std::size_t>> around;
+  // Grow through shared vertices, within the slice pair. The slice-pair triangles around each
+  // vertex, as one array (aroundStart[v] .. aroundStart[v + 1]).
+  std::vector<std::uint32_t> aroundStart(cloud_.size() + 1, 0), around;
   for (std::size_t t = 0; t < tris.size(); ++t)
-    if (const auto [lo, hi] = slices[t]; hi > lo)
-      for (PointId v : tris[t]) around[v].push_back(t);
+    if (slices[t].second > slices[t].first)
+      for (PointId v : tris[t]) ++aroundStart[v + 1];
+  for (std::size_t v = 0; v < cloud_.size(); ++v) aroundStart[v + 1] += aroundStart[v];
+  around.resize(aroundStart.back());
+  {
+    std::vector<std::uint32_t> fill(aroundStart.begin(), aroundStart.end() - 1);
+    for (std::size_t t = 0; t < tris.size(); ++t)
+      if (slices[t].second > slices[t].first)
+        for (PointId v : tris[t]) around[fill[v]++] = static_cast<std::uint32_t>(t);
+  }
   for (int ring = 0; ring <= round; ++ring) {
     std::vector<char> grown = drop;
     for (std::size_t t = 0; t < tris.size(); ++t) {
       if (!drop[t]) continue;
       const int lo = slices[t].first;
       for (PointId v : tris[t])
-        for (std::size_t u : around[v])
-          if (slices[u].first == lo) grown[u] = 1;
+        for (std::uint32_t i = aroundStart[v]; i < aroundStart[v + 1]; ++i)
+          if (slices[around[i]].first == lo) grown[around[i]] = 1;
     }
     drop = std::move(grown);
   }
@@ -850,6 +877,7 @@ bool Sewer::repairRound(int round) {
       }
     }
   dropTriangles(drop);
+  freshFrom_ = result_.soup.size();
   bridgesTried_ = 6 * static_cast<std::size_t>(round + 2);  // a stubborn saddle: wider search
 
   static const std::vector<std::uint32_t> kNone;
@@ -989,8 +1017,9 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
     }
   }
   if (!clean) {
-    result_.counts.unrepaired = selfIntersectingPairs(positions_, result_.soup.triangles).size() +
-                                countNonManifoldVertices(result_.soup.triangles);
+    result_.counts.unrepaired =
+        selfIntersectingPairs(positions_, result_.soup.triangles, freshFrom_).size() +
+        countNonManifoldVertices(result_.soup.triangles);
     if (result_.counts.unrepaired == 0)
       clean = true;
     else if (best_ && best_->counts.unrepaired < result_.counts.unrepaired)

@@ -144,6 +144,19 @@ std::vector<Triangle> randomTriangles(const std::vector<Vec3>& p, std::size_t n,
   return out;
 }
 
+TEST(SelfIntersection, FromAnIndexFindsThePairsWithANewTriangle) {
+  const std::vector<Vec3> p = gridPoints();
+  const std::vector<Triangle> tris = randomTriangles(p, 400, 5);
+  const auto all = selfIntersectingPairs(p, tris);
+  ASSERT_GT(all.size(), 100u);
+  for (std::size_t from : {std::size_t{1}, std::size_t{150}, std::size_t{399}, std::size_t{400}}) {
+    std::vector<std::pair<std::size_t, std::size_t>> expected;
+    for (const auto& pair : all)
+      if (pair.second >= from) expected.push_back(pair);
+    EXPECT_EQ(expected, selfIntersectingPairs(p, tris, from)) << "from " << from;
+  }
+}
+
 TEST(SelfIntersection, SymmetricAndIndependentOfCornerOrder) {
   const std::vector<Vec3> p = gridPoints();
   const std::vector<Triangle> tris = randomTriangles(p, 300, 11);
