@@ -137,6 +137,22 @@ int orient3dExpansion(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
   return sign(det);
 }
 
+// The sign of (pu - qu) (rv - sv) - (pv - qv) (ru - su) when every difference and both products
+// are exact in floating point (neighbouring lattice coordinates: the common case of a zero
+// determinant), which then decides the sign of the rounded difference; 2 when one is not.
+int signIfExact(double pu, double qu, double pv, double qv, double ru, double su, double rv,
+                double sv) {
+  double d[4], e[4];
+  twoSum(pu, -qu, d[0], e[0]);
+  twoSum(rv, -sv, d[1], e[1]);
+  twoSum(pv, -qv, d[2], e[2]);
+  twoSum(ru, -su, d[3], e[3]);
+  if (e[0] != 0 || e[1] != 0 || e[2] != 0 || e[3] != 0) return 2;
+  const double left = d[0] * d[1], right = d[2] * d[3];
+  if (std::fma(d[0], d[1], -left) != 0 || std::fma(d[2], d[3], -right) != 0) return 2;
+  return sign(left - right);  // exact operands: the rounded difference has the exact sign
+}
+
 // Sign of (p - q) x (r - s) in the plane of coordinates (u, v), exactly.
 int crossOfDifferences(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s, int u, int v) {
   const double pqu = p[u] - q[u], pqv = p[v] - q[v], rsu = r[u] - s[u], rsv = r[v] - s[v];
@@ -145,6 +161,8 @@ int crossOfDifferences(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& 
   // Each factor carries one rounding of a difference: a relative error of 3 + O(eps) epsilons
   // per product, as orient2d's bound.
   if (std::abs(det) > kOrient2dBound * (std::abs(left) + std::abs(right))) return sign(det);
+  if (const int exact = signIfExact(p[u], q[u], p[v], q[v], r[u], s[u], r[v], s[v]); exact != 2)
+    return exact;
   Expansion epu, epv, ersu, ersv, exact;
   difference(p[u], q[u], epu);
   difference(p[v], q[v], epv);
@@ -230,6 +248,9 @@ int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double right = (a.y() - c.y()) * (b.x() - c.x());
   const double det = left - right;
   if (std::abs(det) > kOrient2dBound * (std::abs(left) + std::abs(right))) return sign(det);
+  if (const int exact = signIfExact(a.x(), c.x(), a.y(), c.y(), b.x(), c.x(), b.y(), c.y());
+      exact != 2)
+    return exact;
   Expansion acx, acy, bcx, bcy, exact;
   difference(a.x(), c.x(), acx);
   difference(a.y(), c.y(), acy);

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <thread>
 
 namespace fm {
 namespace {
@@ -36,10 +37,23 @@ class BoxTree {
     build(0, static_cast<std::uint32_t>(items_.size()));
   }
 
-  /// Calls @p visit(i, j) for every pair of items whose boxes overlap, each pair once.
-  template <typename Visit>
-  void overlappingPairs(Visit&& visit) const {
-    if (!nodes_.empty()) descend(0, 0, visit);
+  /// Calls @p visit(i, j) for every pair of items whose boxes overlap, each pair once. On a
+  /// large tree the pairs within the root's left child go to @p visitLeft on a second thread
+  /// (about half the work: the pairs across the root's split are few), the rest to @p visit.
+  template <typename Visit, typename VisitLeft>
+  void overlappingPairs(Visit& visit, VisitLeft& visitLeft) const {
+    if (nodes_.empty()) return;
+    const Node& root = nodes_[0];
+    constexpr std::size_t kParallelItems = 4096;
+    if (root.count > 0 || items_.size() < kParallelItems ||
+        std::thread::hardware_concurrency() < 2) {
+      descend(0, 0, visit);
+      return;
+    }
+    std::thread left([&] { descend(root.left, root.left, visitLeft); });
+    descend(root.right, root.right, visit);
+    descend(root.left, root.right, visit);
+    left.join();
   }
 
  private:
@@ -156,12 +170,18 @@ std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
     boxes[i] = {a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
     live.push_back(static_cast<std::uint32_t>(i));
   }
-  std::vector<std::pair<std::size_t, std::size_t>> result;
+  std::vector<std::pair<std::size_t, std::size_t>> result, leftResult;
   const BoxTree tree(boxes, std::move(live), static_cast<std::uint32_t>(firstNew));
-  tree.overlappingPairs([&](std::uint32_t i, std::uint32_t j) {
-    if (sameCorners(triangles[i], triangles[j])) return;
-    if (trianglesIntersect(positions, triangles[i], triangles[j])) result.emplace_back(i, j);
-  });
+  auto collector = [&](std::vector<std::pair<std::size_t, std::size_t>>& out) {
+    return [&positions, &triangles, &out](std::uint32_t i, std::uint32_t j) {
+      if (sameCorners(triangles[i], triangles[j])) return;
+      if (trianglesIntersect(positions, triangles[i], triangles[j])) out.emplace_back(i, j);
+    };
+  };
+  auto visit = collector(result);
+  auto visitLeft = collector(leftResult);
+  tree.overlappingPairs(visit, visitLeft);
+  result.insert(result.end(), leftResult.begin(), leftResult.end());
   std::sort(result.begin(), result.end());
   return result;
 }

@@ -125,38 +125,63 @@ std::size_t countInconsistentEdges(std::span<const Triangle> triangles) {
 std::vector<PointId> nonManifoldVertices(std::span<const Triangle> triangles) {
   // Corner 3t + k is triangle t seen from its vertex t[k]; corners of one vertex are united when
   // their triangles share an edge at that vertex, so each fan becomes one set.
+  // The spokes (other end of an edge at the vertex, corner) are bucketed by vertex, then each
+  // vertex's few spokes sorted by their other end: equal neighbours are one edge's two sides.
   struct Spoke {
-    PointId centre, other;
-    std::size_t corner;
+    PointId other;
+    std::uint32_t corner;
   };
-  std::vector<Spoke> spokes;
-  spokes.reserve(triangles.size() * 6);
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    const Triangle& tri = triangles[t];
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
-    for (int k = 0; k < 3; ++k) {
-      spokes.push_back({tri[k], tri[(k + 1) % 3], 3 * t + k});
-      spokes.push_back({tri[k], tri[(k + 2) % 3], 3 * t + k});
+  PointId maxId = 0;
+  for (const Triangle& tri : triangles) maxId = std::max({maxId, tri[0], tri[1], tri[2]});
+  if (maxId > 3 * triangles.size() + 64) {  // sparse ids: bucket their ranks instead
+    std::vector<PointId> ids;
+    ids.reserve(3 * triangles.size());
+    for (const Triangle& tri : triangles) ids.insert(ids.end(), tri.begin(), tri.end());
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    auto rank = [&](PointId v) {
+      return static_cast<PointId>(std::lower_bound(ids.begin(), ids.end(), v) - ids.begin());
+    };
+    std::vector<Triangle> dense(triangles.begin(), triangles.end());
+    for (Triangle& tri : dense)
+      for (PointId& v : tri) v = rank(v);
+    std::vector<PointId> pinched = nonManifoldVertices(dense);
+    for (PointId& v : pinched) v = ids[v];
+    return pinched;
+  }
+  std::vector<std::uint32_t> start(triangles.empty() ? 1 : std::size_t{maxId} + 2, 0);
+  auto usable = [](const Triangle& tri) {
+    return tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2];
+  };
+  for (const Triangle& tri : triangles)
+    if (usable(tri))
+      for (PointId v : tri) start[v + 1] += 2;
+  for (std::size_t v = 1; v < start.size(); ++v) start[v] += start[v - 1];
+  std::vector<Spoke> spokes(start.back());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      const Triangle& tri = triangles[t];
+      if (!usable(tri)) continue;
+      for (int k = 0; k < 3; ++k) {
+        const auto corner = static_cast<std::uint32_t>(3 * t + k);
+        spokes[fill[tri[k]]++] = {tri[(k + 1) % 3], corner};
+        spokes[fill[tri[k]]++] = {tri[(k + 2) % 3], corner};
+      }
     }
   }
-  std::sort(spokes.begin(), spokes.end(), [](const Spoke& a, const Spoke& b) {
-    return std::tie(a.centre, a.other, a.corner) < std::tie(b.centre, b.other, b.corner);
-  });
   UnionFind uf(triangles.size() * 3);
-  for (std::size_t i = 1; i < spokes.size(); ++i) {
-    if (spokes[i].centre == spokes[i - 1].centre && spokes[i].other == spokes[i - 1].other) {
-      uf.unite(spokes[i].corner, spokes[i - 1].corner);
-    }
-  }
   std::vector<PointId> pinched;
-  for (std::size_t begin = 0; begin < spokes.size();) {
-    std::size_t end = begin;
-    while (end < spokes.size() && spokes[end].centre == spokes[begin].centre) ++end;
-    const std::size_t root = uf.find(spokes[begin].corner);
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) {
+    const auto begin = spokes.begin() + start[v], end = spokes.begin() + start[v + 1];
+    if (begin == end) continue;
+    std::sort(begin, end, [](const Spoke& a, const Spoke& b) { return a.other < b.other; });
+    for (auto it = begin + 1; it < end; ++it)
+      if (it->other == (it - 1)->other) uf.unite(it->corner, (it - 1)->corner);
+    const std::size_t root = uf.find(begin->corner);
     bool oneFan = true;
-    for (std::size_t i = begin; i < end && oneFan; ++i) oneFan = uf.find(spokes[i].corner) == root;
-    if (!oneFan) pinched.push_back(spokes[begin].centre);
-    begin = end;
+    for (auto it = begin; it < end && oneFan; ++it) oneFan = uf.find(it->corner) == root;
+    if (!oneFan) pinched.push_back(static_cast<PointId>(v));
   }
   return pinched;
 }

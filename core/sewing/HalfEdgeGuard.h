@@ -8,16 +8,21 @@
 #include "core/geometry/PointCloud.h"
 #include "core/mesh/TriangleSoup.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
-#include <unordered_set>
+#include <utility>
+#include <vector>
 
 namespace fm {
 
 class HalfEdgeGuard {
  public:
   /// True when a -> b is used by an accepted triangle.
-  bool has(PointId a, PointId b) const { return used_.count(key(a, b)) != 0; }
+  bool has(PointId a, PointId b) const {
+    const Vertex* v = find(a);
+    return v && std::find(v->heads.begin(), v->heads.end(), b) != v->heads.end();
+  }
   /// True when the undirected edge {a, b} is used in either direction.
   bool hasEdge(PointId a, PointId b) const { return has(a, b) || has(b, a); }
   /// Accepts the whole batch (returns true) or nothing (returns false). A triangle repeating a
@@ -28,18 +33,19 @@ class HalfEdgeGuard {
   void remove(std::span<const Triangle> batch);
 
  private:
-  static std::uint64_t key(PointId a, PointId b) {
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
-  }
-  struct TripleHash {
-    std::size_t operator()(const Triangle& t) const {
-      return std::hash<std::uint64_t>()((static_cast<std::uint64_t>(t[0]) * 0x9E3779B97F4A7C15ull) ^
-                                        (static_cast<std::uint64_t>(t[1]) << 21) ^ t[2]);
-    }
+  // Per vertex, the heads of its used half-edges and (for the smallest corner of each accepted
+  // triangle) the two others, sorted. Vertex degrees are small, so a scan of one short list
+  // beats hashing every edge; ids are dense (contour point ids), so the lists are indexed.
+  struct Vertex {
+    std::vector<PointId> heads;
+    std::vector<std::pair<PointId, PointId>> triangles;
   };
+  const Vertex* find(PointId a) const { return a < vertices_.size() ? &vertices_[a] : nullptr; }
+  Vertex& at(PointId a);
+  bool hasTriangle(Triangle sorted) const;
+  void unlink(PointId a, PointId b);
   static Triangle sorted(Triangle t);
-  std::unordered_set<std::uint64_t> used_;
-  std::unordered_set<Triangle, TripleHash> triangles_;  ///< vertex sets, sorted
+  std::vector<Vertex> vertices_;
 };
 
 }  // namespace fm

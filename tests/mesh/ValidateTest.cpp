@@ -96,6 +96,15 @@ TEST(Validate, BowTieVertexIsNonManifold) {
   EXPECT_EQ(0u, r.selfIntersections);
 }
 
+TEST(Validate, PinchedVerticesWithSparseIds) {
+  // Ids far beyond the triangle count (a soup over a few points of a large cloud) take the
+  // ranked path; the pinched vertex comes back under its own id.
+  const std::vector<Triangle> bowTie = {{7, 1000000, 2000000}, {7, 3000000, 4000000}};
+  EXPECT_EQ(std::vector<PointId>{7}, nonManifoldVertices(bowTie));
+  const std::vector<Triangle> fan = {{5, 900000, 800000}, {5, 800000, 700000}};
+  EXPECT_TRUE(nonManifoldVertices(fan).empty());
+}
+
 TEST(Validate, TwoClosedTetrahedraOnOneVertexAreNonManifold) {
   // The second tetrahedron is the first mirrored through vertex 0: they touch at that point only.
   Surface s = tetrahedron();
