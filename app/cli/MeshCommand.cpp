@@ -42,7 +42,9 @@ json sewingJson(const SewingResult& s) {
           {"crossing_fills", s.counts.crossingFills},
           {"repair_rounds", s.counts.repairRounds},
           {"repaired_triangles", s.counts.repairedTriangles},
-          {"unrepaired", s.counts.unrepaired}};
+          {"unrepaired", s.counts.unrepaired},
+          {"flat_contours", s.counts.flatContours},
+          {"dropped_flat_pieces", s.counts.flatPiecesDropped}};
 }
 
 json patchJson(const FragmentMesher& m) {

@@ -17,6 +17,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <span>
@@ -138,6 +139,7 @@ class Sewer {
   /// Drops the soup triangles flagged in @p drop, keeping the step log a replay of the soup.
   void dropTriangles(const std::vector<char>& drop);
   void rebuildSlabIndex();
+  void dropOpenFlatPieces();
   void joinWholeContours(std::vector<std::vector<PointId>>& open,
                          std::vector<std::vector<PointId>>& whole);
   void addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int slice,
@@ -706,6 +708,61 @@ void Sewer::dropTriangles(const std::vector<char>& drop) {
   rebuildSlabIndex();
 }
 
+void Sewer::dropOpenFlatPieces() {
+  // A piece of surface connected to the rest only through vertices, lying in one slice plane and
+  // open along its border (a cap over a contour whose other side nothing could close, most
+  // often a three- or four-point contour): it bounds no volume, and left in it makes the mesh
+  // open. It goes, as a contour with no partner on either side is left out.
+  const std::vector<Triangle>& tris = result_.soup.triangles;
+  std::vector<std::uint32_t> parent(tris.size());
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto key = [](PointId a, PointId b) {
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges, halfEdges;
+  edges.reserve(3 * tris.size());
+  halfEdges.reserve(3 * tris.size());
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    for (int e = 0; e < 3; ++e) {
+      const PointId a = tris[t][e], b = tris[t][(e + 1) % 3];
+      edges.emplace_back(key(std::min(a, b), std::max(a, b)), static_cast<std::uint32_t>(t));
+      halfEdges.emplace_back(key(a, b), static_cast<std::uint32_t>(t));
+    }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 1; i < edges.size(); ++i)
+    if (edges[i].first == edges[i - 1].first)
+      parent[find(edges[i].second)] = find(edges[i - 1].second);
+  std::sort(halfEdges.begin(), halfEdges.end());
+  std::vector<char> open(tris.size(), 0), bent(tris.size(), 0);
+  for (const auto& [k, t] : halfEdges) {
+    const std::uint64_t twin = (k << 32) | (k >> 32);
+    if (!std::binary_search(halfEdges.begin(), halfEdges.end(), std::make_pair(twin, 0u),
+                            [](const auto& x, const auto& y) { return x.first < y.first; }))
+      open[find(t)] = 1;
+  }
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const auto [lo, hi] = sliceRange(cloud_, tris[t]);
+    if (hi > lo) bent[find(static_cast<std::uint32_t>(t))] = 1;
+  }
+  std::vector<char> drop(tris.size(), 0);
+  std::set<std::uint32_t> pieces;
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const std::uint32_t root = find(static_cast<std::uint32_t>(t));
+    if (!open[root] || bent[root]) continue;
+    drop[t] = 1;
+    pieces.insert(root);
+  }
+  if (pieces.empty()) return;
+  result_.counts.flatPiecesDropped += pieces.size();
+  const std::size_t repaired = result_.counts.repairedTriangles;
+  dropTriangles(drop);
+  result_.counts.repairedTriangles = repaired;  // not a repair: these are not re-tiled
+}
+
 void Sewer::rebuildSlabIndex() {
   slabIndex_.clear();
   for (std::size_t t = 0; t < result_.soup.size(); ++t) registerTriangle(t);
@@ -1016,6 +1073,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
       ++stalled;
     }
   }
+  dropOpenFlatPieces();
   if (!clean) {
     result_.counts.unrepaired =
         selfIntersectingPairs(positions_, result_.soup.triangles, freshFrom_).size() +

@@ -65,8 +65,11 @@ struct SewingCounts {
   std::size_t repairedTriangles = 0;       ///< triangles the repair took out (crossing or around a
                                            ///< pinched vertex, with their neighbours) and re-tiled
   std::size_t unrepaired = 0;              ///< crossing pairs + pinched vertices left after repair
-  std::size_t flatContours = 0;            ///< contours with no partner on either side (left out: a
-                                           ///< single-slice sliver bounds no volume)
+  std::size_t flatPiecesDropped = 0;       ///< flat pieces open along their border and joined
+                                           ///< to the rest by vertices only, taken out at the end
+                                      ///< (caps over contours nothing closed on the other side)
+  std::size_t flatContours = 0;  ///< contours with no partner on either side (left out: a
+                                 ///< single-slice sliver bounds no volume)
 
   std::size_t triangles(SewKind k) const { return trianglesByKind[static_cast<std::size_t>(k)]; }
   std::size_t steps(SewKind k) const { return stepsByKind[static_cast<std::size_t>(k)]; }

@@ -76,5 +76,40 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
 
 INSTANTIATE_TEST_SUITE_P(RealData, PelvisMesh, ::testing::Values("001", "002"));
 
+// The abdomen CT (3 mm voxels) segmented from HU: coarse slices make contours change much from
+// one slice to the next, the hardest input for slice-to-slice sewing.
+TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
+  const fs::path ct = dataDir() / "abdomen-ct" / "abdomen_3mm_ct.nii.gz";
+  if (!fs::exists(ct))
+    GTEST_SKIP() << "real data not found: " << ct << " (see ../shared/data/README.md)";
+  Pipeline pipeline;
+  pipeline.setStudy(loadStudy(ct));
+  pipeline.run();
+  ASSERT_GE(pipeline.pieces().size(), 10u);
+  const auto spacing = pipeline.labels()->GetSpacing();
+  const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
+  std::size_t large = 0, closed = 0, valid = 0, flatDropped = 0;
+  for (const auto& piece : pipeline.pieces()) {
+    const FragmentMesher& m = *piece;
+    SCOPED_TRACE("label " + std::to_string(m.contours().label));
+    const MeshReport& r = m.report();
+    EXPECT_EQ(r.verticesOffContours, 0u);
+    EXPECT_EQ(r.degenerate, 0u);
+    EXPECT_EQ(r.duplicates, 0u);
+    flatDropped += m.sewing().counts.flatPiecesDropped;
+    if (double(m.contours().voxels) * voxelMm3 < 1000.0) continue;
+    ++large;
+    EXPECT_TRUE(r.manifold);
+    closed += r.closed;
+    valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
+  }
+  // Measured (2026-12-13): 16 large pieces, 15 closed (label 3 keeps small open loops), all
+  // manifold, 8 valid; taking out dangling flat caps (5) made labels 4, 8 and 11 close.
+  std::printf("abdomen: %zu large pieces, %zu closed, %zu valid; %zu flat pieces dropped\n", large,
+              closed, valid, flatDropped);
+  EXPECT_GE(closed + 1, large) << "at most one large piece may stay open";
+  EXPECT_GE(valid, 5u);
+}
+
 }  // namespace
 }  // namespace fm
