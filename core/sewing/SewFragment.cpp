@@ -1073,7 +1073,6 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
       ++stalled;
     }
   }
-  dropOpenFlatPieces();
   if (!clean) {
     result_.counts.unrepaired =
         selfIntersectingPairs(positions_, result_.soup.triangles, freshFrom_).size() +
@@ -1083,6 +1082,8 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
     else if (best_ && best_->counts.unrepaired < result_.counts.unrepaired)
       result_ = std::move(*best_);
   }
+
+  dropOpenFlatPieces();  // on the soup kept (the last or the least defective)
 
   if (isMirrored(cloud_.frame))
     for (Triangle& t : result_.soup.triangles) t = flipped(t);

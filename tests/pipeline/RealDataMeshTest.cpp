@@ -103,11 +103,11 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     closed += r.closed;
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
   }
-  // Measured (2026-12-13): 16 large pieces, 15 closed (label 3 keeps small open loops), all
-  // manifold, 8 valid; taking out dangling flat caps (5) made labels 4, 8 and 11 close.
+  // Measured (2026-12-13): 16 large pieces, all closed and manifold, 8 valid; taking out
+  // dangling flat caps (8 of them) made labels 3, 4, 8 and 11 close.
   std::printf("abdomen: %zu large pieces, %zu closed, %zu valid; %zu flat pieces dropped\n", large,
               closed, valid, flatDropped);
-  EXPECT_GE(closed + 1, large) << "at most one large piece may stay open";
+  EXPECT_EQ(closed, large);
   EXPECT_GE(valid, 5u);
 }
 
