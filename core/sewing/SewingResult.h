@@ -67,7 +67,7 @@ struct SewingCounts {
   std::size_t unrepaired = 0;              ///< crossing pairs + pinched vertices left after repair
   std::size_t flatPiecesDropped = 0;       ///< flat pieces open along their border and joined
                                            ///< to the rest by vertices only, taken out at the end
-                                      ///< (caps over contours nothing closed on the other side)
+  ///< (caps over contours nothing closed on the other side)
   std::size_t flatContours = 0;  ///< contours with no partner on either side (left out: a
                                  ///< single-slice sliver bounds no volume)
 
