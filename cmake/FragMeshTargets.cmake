@@ -10,6 +10,14 @@ function(fragmesh_configure_target target)
   if(FRAGMESH_SANITIZER)
     target_compile_options(${target} PRIVATE -fsanitize=${FRAGMESH_SANITIZER} -fno-omit-frame-pointer
       -fno-sanitize-recover=all)
+    if(FRAGMESH_BUILD_IMAGING)
+      # ITK's header code instantiated in our translation units offsets a null pointer (its
+      # ScanlineFilterCommon iterates over an image it never allocates; tests/sanitizers/ubsan.supp
+      # says more). A runtime suppression cannot stop a non-recoverable check from aborting, so this
+      # one check is made recoverable; scripts/test-sanitizers.sh runs with halt_on_error=1, so any
+      # report the suppression file does not name still ends the test.
+      target_compile_options(${target} PRIVATE -fsanitize-recover=pointer-overflow)
+    endif()
     target_link_options(${target} PRIVATE -fsanitize=${FRAGMESH_SANITIZER})
     # GCC 12's -Wmaybe-uninitialized gives false positives once sanitizer instrumentation is
     # inlined into third-party templates (OpenMesh's vectors); the sanitizers check this at run time.
