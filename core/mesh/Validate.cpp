@@ -40,23 +40,6 @@ EdgeCounts countEdges(const EdgeTable& table) {
   return c;
 }
 
-// Component index (0..n-1, in order of first triangle) of every triangle.
-std::vector<std::size_t> componentLabels(std::size_t triangleCount, const EdgeTable& table) {
-  UnionFind uf(triangleCount);
-  for (std::size_t g = 0; g < table.edgeCount(); ++g) {
-    const auto uses = table.edge(g);
-    for (std::size_t k = 1; k < uses.size(); ++k) uf.unite(uses[0].triangle, uses[k].triangle);
-  }
-  std::vector<std::size_t> label(triangleCount), labelOfRoot(triangleCount, triangleCount);
-  std::size_t next = 0;
-  for (std::size_t t = 0; t < triangleCount; ++t) {
-    std::size_t& l = labelOfRoot[uf.find(t)];
-    if (l == triangleCount) l = next++;
-    label[t] = l;
-  }
-  return label;
-}
-
 std::size_t componentsOf(std::size_t triangleCount, const EdgeTable& table) {
   const std::vector<std::size_t> label = componentLabels(triangleCount, table);
   return label.empty() ? 0 : *std::max_element(label.begin(), label.end()) + 1;
@@ -109,6 +92,22 @@ Vec3 centroidOfUsed(std::span<const Vec3> positions, std::span<const Triangle> t
 }
 
 }  // namespace
+
+std::vector<std::size_t> componentLabels(std::size_t triangleCount, const EdgeTable& table) {
+  UnionFind uf(triangleCount);
+  for (std::size_t g = 0; g < table.edgeCount(); ++g) {
+    const auto uses = table.edge(g);
+    for (std::size_t k = 1; k < uses.size(); ++k) uf.unite(uses[0].triangle, uses[k].triangle);
+  }
+  std::vector<std::size_t> label(triangleCount), labelOfRoot(triangleCount, triangleCount);
+  std::size_t next = 0;
+  for (std::size_t t = 0; t < triangleCount; ++t) {
+    std::size_t& l = labelOfRoot[uf.find(t)];
+    if (l == triangleCount) l = next++;
+    label[t] = l;
+  }
+  return label;
+}
 
 std::size_t countBoundaryEdges(std::span<const Triangle> triangles) {
   return countEdges(buildEdgeTable(triangles)).boundary;

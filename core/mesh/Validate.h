@@ -8,11 +8,13 @@
 /// Surfaces are given as a TriangleSoup over a vertex array (`positions`, mm): a PointCloud's
 /// points, or any std::vector<Vec3>. Preconditions of every function: each triangle index is
 /// < positions.size() (validate() checks this first and reports out-of-range ids instead).
+#include "core/mesh/EdgeTable.h"
 #include "core/mesh/MeshTypes.h"
 #include "core/mesh/TriangleSoup.h"
 
 #include <cstddef>
 #include <span>
+#include <vector>
 
 namespace fm {
 
@@ -45,6 +47,9 @@ std::size_t countDuplicateTriangles(std::span<const Triangle> triangles);
 /// Connected components of triangles, two triangles being connected when they share an edge.
 /// Touching at a vertex only does not connect.
 std::size_t countComponents(std::span<const Triangle> triangles);
+/// The component (0 .. components - 1, numbered in order of first triangle) of every triangle of
+/// the soup that @p table was built from, as countComponents() counts them.
+std::vector<std::size_t> componentLabels(std::size_t triangleCount, const EdgeTable& table);
 
 /// V - E + F over the used vertices, the distinct undirected edges and the triangles (2 for a
 /// closed surface of genus 0).

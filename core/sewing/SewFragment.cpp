@@ -1,6 +1,7 @@
 #include "core/sewing/SewFragment.h"
 
 #include "core/geometry/Error.h"
+#include "core/mesh/EdgeTable.h"
 #include "core/mesh/SelfIntersection.h"
 #include "core/mesh/TriangleIntersection.h"
 #include "core/mesh/Validate.h"
@@ -17,7 +18,6 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <numeric>
 #include <optional>
 #include <set>
 #include <span>
@@ -687,7 +687,6 @@ void Sewer::runFallback() {
 
 void Sewer::dropTriangles(const std::vector<char>& drop) {
   TriangleSoup kept;
-  std::vector<std::size_t> firstKept(result_.steps.size() + 1, 0);
   std::size_t at = 0;
   for (std::size_t s = 0; s < result_.steps.size(); ++s) {
     SewStep& step = result_.steps[s];
@@ -696,7 +695,6 @@ void Sewer::dropTriangles(const std::vector<char>& drop) {
       if (drop[at]) {
         guard_.remove(std::span<const Triangle>(&result_.soup.triangles[at], 1));
         --result_.counts.trianglesByKind[static_cast<std::size_t>(step.kind)];
-        ++result_.counts.repairedTriangles;
         continue;
       }
       kept.add(result_.soup.triangles[at], result_.soup.cone[at], result_.soup.step[at]);
@@ -714,53 +712,18 @@ void Sewer::dropOpenFlatPieces() {
   // often a three- or four-point contour): it bounds no volume, and left in it makes the mesh
   // open. It goes, as a contour with no partner on either side is left out.
   const std::vector<Triangle>& tris = result_.soup.triangles;
-  std::vector<std::uint32_t> parent(tris.size());
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  auto key = [](PointId a, PointId b) {
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
-  };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges, halfEdges;
-  edges.reserve(3 * tris.size());
-  halfEdges.reserve(3 * tris.size());
+  const EdgeTable table = buildEdgeTable(tris);
+  const std::vector<std::size_t> piece = componentLabels(tris.size(), table);
+  const std::size_t pieces = piece.empty() ? 0 : *std::max_element(piece.begin(), piece.end()) + 1;
+  std::vector<char> open(pieces, 0), bent(pieces, 0);
+  for (std::size_t g = 0; g < table.edgeCount(); ++g)
+    if (table.edge(g).size() == 1) open[piece[table.edge(g)[0].triangle]] = 1;
   for (std::size_t t = 0; t < tris.size(); ++t)
-    for (int e = 0; e < 3; ++e) {
-      const PointId a = tris[t][e], b = tris[t][(e + 1) % 3];
-      edges.emplace_back(key(std::min(a, b), std::max(a, b)), static_cast<std::uint32_t>(t));
-      halfEdges.emplace_back(key(a, b), static_cast<std::uint32_t>(t));
-    }
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 1; i < edges.size(); ++i)
-    if (edges[i].first == edges[i - 1].first)
-      parent[find(edges[i].second)] = find(edges[i - 1].second);
-  std::sort(halfEdges.begin(), halfEdges.end());
-  std::vector<char> open(tris.size(), 0), bent(tris.size(), 0);
-  for (const auto& [k, t] : halfEdges) {
-    const std::uint64_t twin = (k << 32) | (k >> 32);
-    if (!std::binary_search(halfEdges.begin(), halfEdges.end(), std::make_pair(twin, 0u),
-                            [](const auto& x, const auto& y) { return x.first < y.first; }))
-      open[find(t)] = 1;
-  }
-  for (std::size_t t = 0; t < tris.size(); ++t) {
-    const auto [lo, hi] = sliceRange(cloud_, tris[t]);
-    if (hi > lo) bent[find(static_cast<std::uint32_t>(t))] = 1;
-  }
+    if (const auto [lo, hi] = sliceRange(cloud_, tris[t]); hi > lo) bent[piece[t]] = 1;
   std::vector<char> drop(tris.size(), 0);
-  std::set<std::uint32_t> pieces;
-  for (std::size_t t = 0; t < tris.size(); ++t) {
-    const std::uint32_t root = find(static_cast<std::uint32_t>(t));
-    if (!open[root] || bent[root]) continue;
-    drop[t] = 1;
-    pieces.insert(root);
-  }
-  if (pieces.empty()) return;
-  result_.counts.flatPiecesDropped += pieces.size();
-  const std::size_t repaired = result_.counts.repairedTriangles;
-  dropTriangles(drop);
-  result_.counts.repairedTriangles = repaired;  // not a repair: these are not re-tiled
+  for (std::size_t t = 0; t < tris.size(); ++t) drop[t] = open[piece[t]] && !bent[piece[t]];
+  for (std::size_t c = 0; c < pieces; ++c) result_.counts.flatPiecesDropped += open[c] && !bent[c];
+  if (std::find(drop.begin(), drop.end(), 1) != drop.end()) dropTriangles(drop);
 }
 
 void Sewer::rebuildSlabIndex() {
@@ -933,6 +896,8 @@ bool Sewer::repairRound(int round) {
         slabs.insert(lo);
       }
     }
+  result_.counts.repairedTriangles +=
+      static_cast<std::size_t>(std::count(drop.begin(), drop.end(), 1));
   dropTriangles(drop);
   freshFrom_ = result_.soup.size();
   bridgesTried_ = 6 * static_cast<std::size_t>(round + 2);  // a stubborn saddle: wider search
