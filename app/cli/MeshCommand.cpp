@@ -44,7 +44,9 @@ json sewingJson(const SewingResult& s) {
           {"repaired_triangles", s.counts.repairedTriangles},
           {"unrepaired", s.counts.unrepaired},
           {"flat_contours", s.counts.flatContours},
-          {"dropped_flat_pieces", s.counts.flatPiecesDropped}};
+          {"dropped_flat_pieces", s.counts.flatPiecesDropped},
+          {"strategy", s.counts.strategy},
+          {"strategies_run", s.counts.strategiesRun}};
 }
 
 json patchJson(const FragmentMesher& m) {
@@ -104,7 +106,7 @@ void runMesh(const MeshFlags& flags) {
   bool allValid = true;
   std::printf("%5s %5s %9s %8s %8s %9s %6s %8s %5s %10s%s\n", "label", "piece", "voxels", "points",
               "verts", "triangles", "closed", "manifold", "self", "volume cm3",
-              flags.compareMc ? "   MC tris  MC cm3  Hausdorff" : "");
+              flags.compareMc ? "   MC tris  MC cm3  Hausdorff  outer cm3  Hausdorff" : "");
   for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
     const FragmentMesher& m = *pipeline.pieces()[i];
     const MeshReport& r = m.report();
@@ -151,7 +153,7 @@ void runMesh(const MeshFlags& flags) {
           "the mesh failed validation (see closed/manifold/self_intersections); not exported";
       allValid = false;
     }
-    char mcText[64] = "";
+    char mcText[96] = "";
     if (flags.compareMc) {
       std::vector<Vec3> positions = positionsOf(m.cloud());
       const McComparison mc = compareWithMarchingCubes(
@@ -161,11 +163,17 @@ void runMesh(const MeshFlags& flags) {
                   {"seconds", mc.seconds},
                   {"volume_mm3", mc.volumeMm3},
                   {"hausdorff_mm", mc.distance.hausdorffMm},
-                  {"mean_distance_mm", mc.distance.meanMm}};
+                  {"mean_distance_mm", mc.distance.meanMm},
+                  {"outer",
+                   {{"triangles", mc.outer.triangles},
+                    {"volume_mm3", mc.outer.volumeMm3},
+                    {"hausdorff_mm", mc.outer.distance.hausdorffMm},
+                    {"mean_distance_mm", mc.outer.distance.meanMm}}}};
       totals["mc_triangles"] = totals["mc_triangles"].get<std::size_t>() + mc.triangles;
       totals["mc_seconds"] = totals["mc_seconds"].get<double>() + mc.seconds;
-      std::snprintf(mcText, sizeof mcText, " %9zu %7.2f %9.3f", mc.triangles, mc.volumeMm3 / 1000,
-                    mc.distance.hausdorffMm);
+      std::snprintf(mcText, sizeof mcText, " %9zu %7.2f %9.3f %10.2f %9.3f", mc.triangles,
+                    mc.volumeMm3 / 1000, mc.distance.hausdorffMm, mc.outer.volumeMm3 / 1000,
+                    mc.outer.distance.hausdorffMm);
     }
     std::printf("%5d %5d %9lld %8zu %8zu %9zu %6s %8s %5zu %10.2f%s\n", m.contours().label,
                 m.contours().piece, static_cast<long long>(m.contours().voxels), m.cloud().size(),

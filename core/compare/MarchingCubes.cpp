@@ -1,5 +1,6 @@
 #include "core/compare/MarchingCubes.h"
 
+#include "core/imaging/Segmentation.h"
 #include "core/mesh/Validate.h"
 
 #include <vtkCellArray.h>
@@ -64,6 +65,12 @@ McSurface marchingCubes(const PieceMask& piece, const GridFrame& frame) {
   return out;
 }
 
+McSurface marchingCubesOfOuterContours(const PieceMask& piece, const GridFrame& frame) {
+  PieceMask filled = piece;
+  filled.mask = fillHolesPerSlice(*piece.mask);
+  return marchingCubes(filled, frame);
+}
+
 McComparison compareWithMarchingCubes(const PieceMask& piece, const GridFrame& frame,
                                       const SurfaceView& ours, const DistanceOptions& options) {
   const McSurface mc = marchingCubes(piece, frame);
@@ -73,6 +80,10 @@ McComparison compareWithMarchingCubes(const PieceMask& piece, const GridFrame& f
   c.seconds = mc.seconds;
   c.volumeMm3 = signedVolume(mc.positions, mc.triangles);
   c.distance = surfaceDistance(ours, SurfaceView{mc.positions, mc.triangles}, options);
+  const McSurface outer = marchingCubesOfOuterContours(piece, frame);
+  c.outer.triangles = outer.triangles.size();
+  c.outer.volumeMm3 = signedVolume(outer.positions, outer.triangles);
+  c.outer.distance = surfaceDistance(ours, SurfaceView{outer.positions, outer.triangles}, options);
   return c;
 }
 

@@ -17,15 +17,32 @@ struct McSurface {
 /// Discrete flying edges at the piece's boundary (label 1 of its 0/1 mask), in mm.
 McSurface marchingCubes(const PieceMask& piece, const GridFrame& frame);
 
+/// Discrete flying edges on the piece mask with each slice's holes filled (fillHolesPerSlice): the
+/// solid the piece's outer contours bound.
+McSurface marchingCubesOfOuterContours(const PieceMask& piece, const GridFrame& frame);
+
+/// What MC's surface holds and how far ours is from it.
+struct McMeasures {
+  std::size_t triangles = 0;
+  double volumeMm3 = 0;     ///< enclosed by the MC surface (outward normals, positive)
+  DistanceReport distance;  ///< ours (A) against MC (B), mm
+};
+
 struct McComparison {
   std::size_t triangles = 0;
   std::size_t vertices = 0;
   double seconds = 0;
   double volumeMm3 = 0;     ///< enclosed by the MC surface (outward normals, positive)
   DistanceReport distance;  ///< ours (A) against MC (B), mm
+  /// The same against MC on the slice-filled mask (marchingCubesOfOuterContours). The method
+  /// removes every inner contour (paper §2.1: the mesh has no triangles inside the bone), so the
+  /// cavity surfaces MC builds on the raw mask (marrow spaces, holes closed within a slice) have
+  /// no counterpart in our mesh by design; they dominate the raw Hausdorff distance and lower the
+  /// raw volume. Against the outer solid, what is left is the method's own error.
+  McMeasures outer;
 };
 
-/// Runs MC on @p piece and measures our surface against it.
+/// Runs MC on @p piece (raw and slice-filled) and measures our surface against both.
 McComparison compareWithMarchingCubes(const PieceMask& piece, const GridFrame& frame,
                                       const SurfaceView& ours, const DistanceOptions& options = {});
 

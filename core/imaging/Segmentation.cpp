@@ -55,21 +55,27 @@ MaskImage::Pointer boneMask(const HuImage& ct, const SegmentationOptions& option
   threshold->SetLowerThreshold(static_cast<float>(options.thresholdHu));
   threshold->SetInsideValue(1);
   threshold->SetOutsideValue(0);
-  if (!options.fillHolesPerSlice) {
-    threshold->Update();
-    return threshold->GetOutput();
-  }
+  threshold->Update();
+  if (!options.fillHolesPerSlice) return threshold->GetOutput();
+  return fillHolesPerSlice(*threshold->GetOutput());
+}
+
+}  // namespace
+
+MaskImage::Pointer fillHolesPerSlice(const MaskImage& mask) {
   using Slice = itk::Image<std::uint8_t, 2>;
   auto fill = itk::BinaryFillholeImageFilter<Slice>::New();
   fill->SetForegroundValue(1);
   fill->SetFullyConnected(false);
   auto bySlice = itk::SliceBySliceImageFilter<MaskImage, MaskImage>::New();
-  bySlice->SetInput(threshold->GetOutput());
+  bySlice->SetInput(&mask);
   bySlice->SetFilter(fill);
   bySlice->SetDimension(2);
   bySlice->Update();
   return bySlice->GetOutput();
 }
+
+namespace {
 
 /// Merges fragments below the minimum size into the neighbour they share most faces with, then
 /// renumbers 1..n by size. Works in place on @p labels.

@@ -51,6 +51,12 @@ struct Segmentation {
 /// @throws InputError when no voxel reaches the threshold (no bone in the study).
 Segmentation segmentFragments(const HuImage& ct, const SegmentationOptions& options);
 
+/// @p mask with the holes of each axial slice filled: background pixels that are not 4-connected
+/// to the slice's border become foreground. This is the region a slice's outer contours bound
+/// (ContourExtraction joins diagonal pixels, so its background is 4-connected), which is what the
+/// meshing engine sees of the slice once inner contours are removed.
+MaskImage::Pointer fillHolesPerSlice(const MaskImage& mask);
+
 /// The sizes of the labels of a label map (label 0 excluded), largest first.
 std::vector<FragmentInfo> labelSizes(const LabelImage& labels);
 

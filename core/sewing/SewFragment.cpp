@@ -111,10 +111,65 @@ bool overlap(const PointCloud& cloud, const std::vector<PointId>& a,
   return false;
 }
 
+/// Twice the signed area of (a, b, c); exact on marching-squares points (half-integers).
+double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+/// Whether segment pq meets segment cd anywhere but at p or q themselves.
+bool segmentsMeet(const Vec2& p, const Vec2& q, const Vec2& c, const Vec2& d) {
+  const double o1 = orient(p, q, c), o2 = orient(p, q, d);
+  const double o3 = orient(c, d, p), o4 = orient(c, d, q);
+  if (((o1 < 0 && o2 > 0) || (o1 > 0 && o2 < 0)) && ((o3 < 0 && o4 > 0) || (o3 > 0 && o4 < 0)))
+    return true;
+  // An end of cd strictly inside pq (the chord grazes a contour vertex).
+  auto within = [&](const Vec2& x) {
+    return x != p && x != q && (x - p).dot(q - p) > 0 && (x - q).dot(p - q) > 0;
+  };
+  return (o1 == 0 && within(c)) || (o2 == 0 && within(d));
+}
+
+/// Whether @p p is inside @p polygon and not on its boundary (exact on grid coordinates).
+bool strictlyInsideGrid(const PointCloud& cloud, const Vec2& p, std::span<const PointId> polygon) {
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Vec2 &a = cloud[polygon[i]].grid, &b = cloud[polygon[j]].grid;
+    if (orient(a, b, p) == 0 && (p - a).dot(p - b) <= 0) return false;
+  }
+  return insideGrid(cloud, p, std::vector<PointId>(polygon.begin(), polygon.end()));
+}
+
+/// A point strictly inside a contour: the centroid of its first ear.
+std::optional<Vec2> interiorPoint(const PointCloud& cloud, std::span<const PointId> contour) {
+  const auto ears = earClip(cloud, contour);
+  if (!ears || ears->empty()) return std::nullopt;
+  const Triangle& t = ears->front();
+  return (cloud[t[0]].grid + cloud[t[1]].grid + cloud[t[2]].grid) / 3.0;
+}
+
+/// Whether the regions of two contours of adjacent slices overlap in projection, touching at
+/// boundary points not counted (a contour meeting another at one corner faces nothing): a
+/// vertex of one strictly inside the other, or, for contours whose vertices all lie on each
+/// other's boundary (the same polygon on both slices), an inner point of one inside the other.
+bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
+                      std::span<const PointId> b) {
+  for (PointId v : a)
+    if (strictlyInsideGrid(cloud, cloud[v].grid, b)) return true;
+  for (PointId v : b)
+    if (strictlyInsideGrid(cloud, cloud[v].grid, a)) return true;
+  if (const auto p = interiorPoint(cloud, a); p && strictlyInsideGrid(cloud, *p, b)) return true;
+  if (const auto p = interiorPoint(cloud, b); p && strictlyInsideGrid(cloud, *p, a)) return true;
+  return false;
+}
+
 class Sewer {
  public:
-  Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options)
-      : cloud_(cloud), tree_(tree), options_(options), positions_(positionsOf(cloud)) {}
+  Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options,
+        SewingStrategy strategy)
+      : cloud_(cloud),
+        tree_(tree),
+        options_(options),
+        positions_(positionsOf(cloud)),
+        strategy_(strategy) {}
 
   SewingResult run(const std::vector<LeafPatches>& patchesPerLeaf);
 
@@ -127,6 +182,13 @@ class Sewer {
   std::function<double(const Triangle&)> slabCost(int k, std::span<const PointId> lower,
                                                   std::span<const PointId> upper,
                                                   bool forbid) const;
+  /// Where chord a-b (two points of one slice of pair k, k + 1) lies: false when it meets a
+  /// contour edge of either slice, else whether it is inside its own slice's region and inside
+  /// the other slice's.
+  bool chordRegions(PointId a, PointId b, int k, bool& insideOwn, bool& insideOther) const;
+  bool bridgeInCleft(PointId a, PointId b, int k) const;
+  bool fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                    std::vector<std::vector<PointId>>& polylines, bool& branched);
   void planSlab(int k, const std::vector<std::uint32_t>& lower,
                 const std::vector<std::uint32_t>& upper);
   void runJob(const Job& job);
@@ -140,7 +202,9 @@ class Sewer {
   void dropTriangles(const std::vector<char>& drop);
   void rebuildSlabIndex();
   void dropOpenFlatPieces();
-  void joinWholeContours(std::vector<std::vector<PointId>>& open,
+  /// Joins the whole contours of slice pair (@p k, k + 1) to the holes or contours they face,
+  /// or caps them.
+  void joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
                          std::vector<std::vector<PointId>>& whole);
   void addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int slice,
                const std::vector<Triangle>& triangles, std::vector<std::vector<PointId>> polylines,
@@ -176,7 +240,11 @@ class Sewer {
   std::unordered_map<int, std::vector<std::size_t>> slabIndex_;  ///< soup triangles per pair
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
-  std::size_t bridgesTried_ = 6;   ///< bridges a saddle tries, closest first (more in repairs)
+  SewingStrategy strategy_;
+  bool inOverhang_ = false;
+  int fillDepth_ =
+      0;  ///< fillHole calls on the stack        ///< fillOverhang is running (no nested ledges)
+  std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
   std::optional<SewingResult> best_;  ///< the repair's least defective soup (counts.unrepaired)
   /// Soup triangles before this index are free of crossings among themselves (the repair's
@@ -441,7 +509,7 @@ void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
   const std::size_t holesFound = open.size();
   std::vector<std::size_t> traced;
   for (const auto& loop : open) traced.push_back(loop.size());
-  joinWholeContours(open, whole);  // whole contours go into the hole they face, or are capped
+  joinWholeContours(k, open, whole);  // whole contours go into the hole they face, or are capped
 
   for (std::size_t h = 0; h < open.size(); ++h) {
     const std::vector<PointId>& loop = open[h];
@@ -475,10 +543,134 @@ void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
   }
 }
 
+/// Whether a saddle's bridge a-b (two points of one slice) lies in the cleft between the
+/// branches: the region of the slice pair's projection that one slice covers and the other does
+/// not. Between two branches of slice k + 1 over one contour of slice k, that is inside slice k
+/// and outside slice k + 1; between two contours of one slice under one contour of the other, the
+/// reverse. There the surface really does run from one branch to the other, nearly flat; a
+/// bridge elsewhere spans empty space or the bone's inside, and its strips fold (crossing pairs)
+/// or stand far from the true surface (Hausdorff distance to marching cubes). The test: the
+/// chord meets no contour edge of either slice, and its midpoint is in one slice's region only.
+bool Sewer::chordRegions(PointId a, PointId b, int k, bool& insideOwn, bool& insideOther) const {
+  const Vec2 &p = cloud_[a].grid, &q = cloud_[b].grid;
+  const Vec2 lo = p.cwiseMin(q), hi = p.cwiseMax(q), mid = 0.5 * (p + q);
+  bool inside[2] = {false, false};
+  for (int side = 0; side < 2; ++side) {
+    auto it = contoursBySlice_.find(k + side);
+    if (it == contoursBySlice_.end()) continue;
+    for (std::uint32_t c : it->second) {
+      const PointId first = cloud_.contourStart[c], end = cloud_.contourStart[c + 1];
+      for (PointId v = first; v < end; ++v) {
+        const Vec2& e0 = cloud_[v].grid;
+        const Vec2& e1 = cloud_[v + 1 < end ? v + 1 : first].grid;
+        // Crossing number for the midpoint, then the chord against the edge.
+        if ((e0.y() > mid.y()) != (e1.y() > mid.y()) &&
+            mid.x() < (e1.x() - e0.x()) * (mid.y() - e0.y()) / (e1.y() - e0.y()) + e0.x())
+          inside[side] = !inside[side];
+        if (std::max(e0.x(), e1.x()) < lo.x() || std::min(e0.x(), e1.x()) > hi.x() ||
+            std::max(e0.y(), e1.y()) < lo.y() || std::min(e0.y(), e1.y()) > hi.y())
+          continue;
+        if (segmentsMeet(p, q, e0, e1)) return false;
+      }
+    }
+  }
+  const int own = cloud_[a].slice - k;
+  insideOwn = inside[own];
+  insideOther = inside[1 - own];
+  return true;
+}
+
+/// Whether a saddle's bridge a-b (two points of one slice) lies in the cleft between the
+/// branches: the region of the slice pair's projection that one slice covers and the other does
+/// not. Between two branches of slice k + 1 over one contour of slice k, that is inside slice k
+/// and outside slice k + 1; between two contours of one slice under one contour of the other, the
+/// reverse. There the surface really does run from one branch to the other, nearly flat; a
+/// bridge elsewhere spans empty space or the bone's inside, and its strips fold (crossing pairs)
+/// or stand far from the true surface (Hausdorff distance to marching cubes). The test: the
+/// chord meets no contour edge of either slice, and its midpoint is in one slice's region only.
+bool Sewer::bridgeInCleft(PointId a, PointId b, int k) const {
+  bool own = false, other = false;
+  return chordRegions(a, b, k, own, other) && own != other;
+}
+
+/// An overhang: part of one slice's chain of a hole reaches over a region where the other slice
+/// has no bone (a ledge beginning at slice k + 1, or ending at slice k). A strip from that long
+/// chain to the short chain facing it is a fan that folds over itself however it is chosen; the
+/// true surface there is the ledge's flat face. So the ledge is cut off the chain by a chord
+/// inside its own slice's region and outside the other's, capped flat over its own points (ear
+/// clipping, no new vertex), and the rest of the hole is tiled as usual. Shortest ledges first
+/// (on the pelves the ledges that work span 2 to 60 points, and the search stays cheap); tried
+/// only when every strip tiling of the hole crosses the slab.
+bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                         std::vector<std::vector<PointId>>& polylines, bool& branched) {
+  // Only for a hole as the plan traced it: inside a saddle's bridge trials the search would run
+  // once per bridge tried, and the bridges have their own choice.
+  if (inOverhang_ || !strategy_.ledges || fillDepth_ != 1) return false;
+  const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
+  if (runs.size() != 2) return false;
+  inOverhang_ = true;
+  constexpr std::size_t kChordsExamined = 4000, kCapsTried = 8;
+  std::size_t examined = 0, tried = 0;
+  bool filled = false;
+  const std::size_t longest = std::max(runs[0].size(), runs[1].size());
+  for (std::size_t gap = 2; gap < longest && !filled; ++gap) {
+    for (std::size_t r = 0; r < 2 && !filled; ++r) {
+      const std::vector<PointId>& run = runs[r];
+      for (std::size_t a = 0; a + gap < run.size() && !filled; ++a) {
+        if (examined++ >= kChordsExamined || tried >= kCapsTried) {
+          inOverhang_ = false;
+          return false;
+        }
+        const std::size_t b = a + gap;
+        bool own = false, other = false;
+        if (exists(run[a], run[b]) || !chordRegions(run[a], run[b], k, own, other) || !own || other)
+          continue;
+        const std::vector<PointId> ledge(run.begin() + static_cast<long>(a),
+                                         run.begin() + static_cast<long>(b) + 1);
+        // Nothing of the other slice may stand under (or over) the ledge.
+        const int otherSlice = cloud_[run[a]].slice == k ? k + 1 : k;
+        bool covers = false;
+        if (auto it = contoursBySlice_.find(otherSlice); it != contoursBySlice_.end())
+          for (std::uint32_t c : it->second)
+            for (PointId v = cloud_.contourStart[c]; v < cloud_.contourStart[c + 1] && !covers; ++v)
+              covers = insideGrid(cloud_, cloud_[v].grid, ledge);
+        if (covers) continue;
+        auto cap = earClip(cloud_, ledge);
+        if (!cap) continue;
+        ++tried;
+        const int capSlice = cloud_[run[a]].slice;
+        if (crossesSlab(*cap, k) || crossesSlab(*cap, capSlice == k ? k - 1 : k + 1) ||
+            !guard_.tryAdd(*cap))
+          continue;
+        const std::size_t before = out.size(), polyBefore = polylines.size();
+        out.insert(out.end(), cap->begin(), cap->end());
+        std::vector<PointId> rest(run.begin(), run.begin() + static_cast<long>(a) + 1);
+        rest.insert(rest.end(), run.begin() + static_cast<long>(b), run.end());
+        rest.insert(rest.end(), runs[1 - r].begin(), runs[1 - r].end());
+        if (fillHole(rest, k, out, polylines, branched)) {
+          polylines.push_back(ledge);
+          filled = true;
+        } else {
+          guard_.remove(std::span<const Triangle>(out).subspan(before));
+          out.resize(before);
+          polylines.resize(polyBefore);
+        }
+      }
+    }
+  }
+  inOverhang_ = false;
+  return filled;
+}
+
 bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                      std::vector<std::vector<PointId>>& polylines, bool& branched) {
   if (fillBudget_ == 0) return false;
   --fillBudget_;
+  struct Depth {
+    int& depth;
+    explicit Depth(int& d) : depth(++d) {}
+    ~Depth() { --depth; }
+  } depth(fillDepth_);
   const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
   if (runs.size() < 2) return false;
   auto existsFn = [this](PointId a, PointId b) { return exists(a, b); };
@@ -496,6 +688,8 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       auto greedy = tileChains(cloud_, lower, upper, existsFn, 1);
       if (greedy && !crossesSlab(*greedy, k))
         tiles = std::move(greedy);
+      else if (fillOverhang(loop, k, out, polylines, branched))
+        return true;
       else if (strict_)
         return false;
       else
@@ -533,11 +727,24 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       if (cloud_[a].contour == cloud_[b].contour) d += 1e6;
       bridges.emplace_back(d, i, j);
     }
-  // The closest bridges first; the first whose two strips cross nothing wins.
+  // The closest bridges in the cleft first (bridgeInCleft), then the closest others; the first
+  // whose two strips cross nothing wins. The cleft test runs on the closest few only: it walks
+  // both slices' contours.
   const std::size_t kBridgesTried = bridgesTried_;
-  std::partial_sort(bridges.begin(),
-                    bridges.begin() + static_cast<long>(std::min(kBridgesTried, bridges.size())),
-                    bridges.end());
+  std::sort(bridges.begin(), bridges.end());
+  {
+    constexpr double kOutside = 1e12;
+    const std::size_t limit = std::min(bridges.size(), 8 * kBridgesTried);
+    std::size_t examined = 0, inCleft = 0;
+    for (; examined < limit && inCleft < kBridgesTried; ++examined) {
+      auto& [d, bi, bj] = bridges[examined];
+      if (!strategy_.regionTests || bridgeInCleft(loop[bi], loop[bj], k))
+        ++inCleft;
+      else
+        d += kOutside;
+    }
+    std::stable_sort(bridges.begin(), bridges.begin() + static_cast<long>(examined));
+  }
   // Strict: the first bridge whose two strips cross nothing wins. Otherwise every bridge is
   // tried and the one whose strips cross the fewest triangles of the slab (and each other) is
   // kept: the first one that closes may fold through a whole branch.
@@ -557,7 +764,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     out.resize(before);
     polylines.resize(polyBefore);
   };
-  const std::size_t tried = std::min(kBridgesTried, bridges.size());
+  const std::size_t tried = std::min((strict_ ? 1 : 2) * kBridgesTried, bridges.size());
   // The search over bridges is exponential in the saddle's nesting: only the outermost saddle
   // of a fill compares its bridges, nested ones take the first that closes.
   if (strict_ || comparingBridges_) {
@@ -731,7 +938,7 @@ void Sewer::rebuildSlabIndex() {
   for (std::size_t t = 0; t < result_.soup.size(); ++t) registerTriangle(t);
 }
 
-void Sewer::joinWholeContours(std::vector<std::vector<PointId>>& open,
+void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
                               std::vector<std::vector<PointId>>& whole) {
   // A whole contour with no triangle on this side lies under the region it must be sewn to: a
   // hole that faces it, or whole contours of the other slice. Each is joined to its partner by
@@ -761,6 +968,30 @@ void Sewer::joinWholeContours(std::vector<std::vector<PointId>>& open,
     loop.insert(loop.begin() + static_cast<long>(at) + 1, inserted.begin(), inserted.end());
   };
   auto sliceOf = [&](const std::vector<PointId>& loop) { return cloud_[loop[0]].slice; };
+  // A whole contour over which the other slice has no bone ends the stack there: it is capped.
+  // Tested against the other slice's contours, not against the holes: a hole's loop mixes both
+  // slices, and its projection can enclose a contour it has nothing to do with (a branch that
+  // starts beside the hole), which a keyhole would then fan across.
+  {
+    std::vector<std::vector<PointId>> facingSomething;
+    for (std::vector<PointId>& contour : whole) {
+      const int other = sliceOf(contour) == k ? k + 1 : k;
+      bool faces = false;
+      if (auto it = contoursBySlice_.find(other); it != contoursBySlice_.end())
+        for (std::uint32_t c = 0; c < it->second.size() && !faces; ++c) {
+          std::vector<PointId> polygon;
+          for (PointId v = cloud_.contourStart[it->second[c]];
+               v < cloud_.contourStart[it->second[c] + 1]; ++v)
+            polygon.push_back(v);
+          faces = interiorsOverlap(cloud_, contour, polygon);
+        }
+      if (faces || !strategy_.regionTests)
+        facingSomething.push_back(std::move(contour));
+      else
+        caps_.push_back({SewKind::Cap, kRootNode, 0.0, sliceOf(contour), contour, {-1, -1}});
+    }
+    whole = std::move(facingSomething);
+  }
   // First the plain rings: a whole contour facing exactly one whole contour that faces only it.
   {
     std::vector<std::vector<std::size_t>> facing(whole.size());
@@ -927,7 +1158,7 @@ bool Sewer::repairRound(int round) {
       const PointId a = hole.loop[0], b = hole.loop[1 % hole.loop.size()];
       if (!guard_.has(a, b)) whole.push_back(hole.loop);
     }
-    joinWholeContours(open, whole);
+    joinWholeContours(k, open, whole);
     for (const std::vector<PointId>& loop : open) {
       Job job;
       job.slice = k;
@@ -1061,8 +1292,33 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,
                          const SewingOptions& options) {
   validate(options);
-  Sewer sewer(cloud, tree, options);
-  return sewer.run(patchesPerLeaf);
+  // The sewing is a chain of local choices (which bridge, which tiling), and a choice that is
+  // right on one piece can start a cascade on another. So the strategies run in turn, from the
+  // fullest to the paper's plain rules, until one gives a closed, manifold, non-crossing soup;
+  // if none does, the least defective is kept: open or non-manifold edges first, then crossing
+  // pairs and pinched vertices. A valid first strategy costs nothing more.
+  std::optional<SewingResult> best;
+  std::pair<std::size_t, std::size_t> bestDefects;
+  std::size_t runs = 0;
+  for (int s = 0; s < kSewingStrategyCount; ++s) {
+    ++runs;
+    Sewer sewer(cloud, tree, options, sewingStrategy(s));
+    SewingResult result = sewer.run(patchesPerLeaf);
+    result.counts.strategy = s;
+    const std::span<const Triangle> tris = result.soup.triangles;
+    // A piece is one connected solid, so a soup of several components split it somewhere.
+    const std::pair<std::size_t, std::size_t> defects{
+        countBoundaryEdges(tris) + countNonManifoldEdges(tris) + countNonManifoldVertices(tris) +
+            (tris.empty() ? 0 : countComponents(tris) - 1),
+        result.counts.unrepaired};
+    if (!best || defects < bestDefects) {
+      best = std::move(result);
+      bestDefects = defects;
+    }
+    if (bestDefects == std::pair<std::size_t, std::size_t>{0, 0}) break;
+  }
+  best->counts.strategiesRun = static_cast<int>(runs);
+  return std::move(*best);
 }
 
 }  // namespace fm

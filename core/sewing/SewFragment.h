@@ -15,7 +15,9 @@
 ///   it into two-chain holes: a Branch step;
 /// - a whole contour no patch touched, facing a whole contour on the adjacent slice: a Ring;
 /// - a whole contour facing nothing (first or last slice, a branch end): a Cap, triangulated in
-///   its plane (EarClipping.h), at the root once the hierarchy is sewn.
+///   its plane (EarClipping.h), at the root once the hierarchy is sewn;
+/// - a hole whose every strip folds because one chain reaches over a ledge the other slice does
+///   not cover: the ledge is capped flat, the rest strip-tiled (SewingStrategy::ledges).
 /// Gaps wider than SewingOptions::maxGapMm move up to the root. Whatever stays open (a refused
 /// fill) is closed by the Fallback over its own vertices and counted. Every triangle passes the
 /// manifold guard (HalfEdgeGuard.h): a fill that would break the mesh is refused, not forced.
@@ -34,6 +36,26 @@ struct LeafPatches {
   NodeId leaf = kNoNode;
   std::vector<Patch> patches;
 };
+
+/// How much of the slices' geometry the sewing's local choices consult, beyond the paper's
+/// rules. sewFragment tries them in index order and keeps the first valid soup (or the least
+/// defective): each choice fixes cases the others get wrong, and none is right everywhere.
+struct SewingStrategy {
+  /// Saddle bridges in the cleft between branches first (a chord crossing no contour, in one
+  /// slice's region only), and a whole contour is joined only to what its region overlaps on
+  /// the other slice (else capped).
+  bool regionTests = true;
+  /// Overhangs: a hole whose strips all fold has its ledge (a part of one chain over a region the
+  /// other slice does not cover) capped flat over its own points, the rest tiled as usual.
+  bool ledges = true;
+};
+inline constexpr int kSewingStrategyCount = 3;
+/// 0: region tests and ledges; 1: region tests only; 2: the closest-bridge rules alone.
+constexpr SewingStrategy sewingStrategy(int index) {
+  return index == 0   ? SewingStrategy{true, true}
+         : index == 1 ? SewingStrategy{true, false}
+                      : SewingStrategy{false, false};
+}
 
 /// Sews the patches of one fragment piece.
 /// @param[in] cloud           the piece's points (the patches' ids index it)

@@ -70,6 +70,8 @@ struct SewingCounts {
   ///< (caps over contours nothing closed on the other side)
   std::size_t flatContours = 0;  ///< contours with no partner on either side (left out: a
                                  ///< single-slice sliver bounds no volume)
+  int strategy = 0;              ///< the SewingStrategy kept (sewingStrategy index)
+  int strategiesRun = 0;         ///< strategies sewFragment ran (it stops at the first valid)
 
   std::size_t triangles(SewKind k) const { return trianglesByKind[static_cast<std::size_t>(k)]; }
   std::size_t steps(SewKind k) const { return stepsByKind[static_cast<std::size_t>(k)]; }
