@@ -3,7 +3,6 @@
 #include "core/geometry/InclusionTest.h"
 #include "core/geometry/Simplify.h"
 
-#include <itkConnectedComponentImageFilter.h>
 #include <itkContourExtractor2DImageFilter.h>
 #include <itkRelabelComponentImageFilter.h>
 
@@ -65,7 +64,7 @@ std::vector<std::vector<Vec2>> marchingSquares(const Slice& slice) {
   auto extractor = itk::ContourExtractor2DImageFilter<Slice>::New();
   extractor->SetInput(&slice);
   extractor->SetContourValue(0.5);
-  // Diagonal neighbours are one region, as in the fully connected 3D components.
+  // Diagonal neighbours are one region, as in the pieces (sliceStackComponents).
   extractor->VertexConnectHighPixelsOn();
   extractor->Update();
   std::vector<std::vector<Vec2>> out;
@@ -110,6 +109,67 @@ std::vector<Contour> keepOuterContours(std::vector<Contour> slice, std::vector<C
   return kept;
 }
 
+namespace {
+
+using ComponentImage = itk::Image<std::uint32_t, 3>;
+
+/// Connected components of a 0/1 mask as the meshing engine connects voxels: 8-connected within a
+/// slice (marching squares joins diagonal pixels, VertexConnectHighPixels) and, between slices,
+/// through faces only. Voxels touching across slices by an edge or a corner have contours whose
+/// regions do not overlap in projection, so nothing is sewn between them: as one piece they
+/// would give a mesh of several components. ITK's connected-component filters know only face
+/// or full connectivity, hence this union-find (path halving) in one raster pass.
+ComponentImage::Pointer sliceStackComponents(const MaskImage& mask) {
+  const auto size = mask.GetLargestPossibleRegion().GetSize();
+  const long nx = long(size[0]), ny = long(size[1]), nz = long(size[2]);
+  const std::uint8_t* in = mask.GetBufferPointer();
+  auto out = ComponentImage::New();
+  out->SetRegions(mask.GetLargestPossibleRegion());
+  out->Allocate(true);
+  std::uint32_t* label = out->GetBufferPointer();
+  std::vector<std::uint32_t> parent{0};  // node 0: background
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  auto join = [&](std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
+  for (long k = 0; k < nz; ++k)
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i) {
+        const long at = (k * ny + j) * nx + i;
+        if (!in[at]) continue;
+        std::uint32_t own = 0;
+        auto link = [&](long n) {
+          if (!label[n]) return;
+          if (own)
+            join(own, label[n]);
+          else
+            own = label[n];
+        };
+        if (i > 0) link(at - 1);
+        if (j > 0) {
+          link(at - nx);
+          if (i > 0) link(at - nx - 1);
+          if (i + 1 < nx) link(at - nx + 1);
+        }
+        if (k > 0) link(at - nx * ny);
+        if (!own) {
+          own = static_cast<std::uint32_t>(parent.size());
+          parent.push_back(own);
+        }
+        label[at] = own;
+      }
+  const std::size_t n = std::size_t(nx) * std::size_t(ny) * std::size_t(nz);
+  for (std::size_t v = 0; v < n; ++v)
+    if (label[v]) label[v] = find(label[v]);
+  return out;
+}
+
+}  // namespace
+
 std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOptions& options) {
   const auto full = labels.GetLargestPossibleRegion().GetSize();
   std::map<int, Box> boxes;
@@ -125,11 +185,8 @@ std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOption
         std::find(options.labels.begin(), options.labels.end(), label) == options.labels.end())
       continue;
     const LabelCrop crop = cropValue(labels, static_cast<std::uint16_t>(label), box);
-    auto components = itk::ConnectedComponentImageFilter<MaskImage, LabelImage>::New();
-    components->SetInput(crop.mask);
-    components->SetFullyConnected(true);
-    auto relabel = itk::RelabelComponentImageFilter<LabelImage, LabelImage>::New();
-    relabel->SetInput(components->GetOutput());
+    auto relabel = itk::RelabelComponentImageFilter<ComponentImage, LabelImage>::New();
+    relabel->SetInput(sliceStackComponents(*crop.mask));
     relabel->SetMinimumObjectSize(
         static_cast<itk::SizeValueType>(std::max<std::int64_t>(1, options.minPieceVoxels)));
     relabel->Update();

@@ -22,7 +22,8 @@ struct ContourOptions {
   bool operator==(const ContourOptions&) const = default;
 };
 
-/// One connected piece (26-connected component) of one label, as a 0/1 mask cropped to its
+/// One connected piece of one label (8-connected within each slice, face-connected between
+/// slices: the voxels the meshing engine can join into one surface), as a 0/1 mask cropped to its
 /// bounding box and padded by one empty voxel in i and j (so every marching-squares contour
 /// closes). Pieces of a label are numbered by size, largest first.
 struct PieceMask {
@@ -43,7 +44,7 @@ std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOption
 FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame,
                                  const ContourOptions& options, int threads = 0);
 
-/// Extracts, for each label and each of its connected pieces (26-connected), the outer contours
+/// Extracts, for each label and each of its connected pieces (labelPieces), the outer contours
 /// of every slice (k = constant) through the ITK marching-squares filter at level 0.5. Contours
 /// are closed, counter-clockwise in (i, j), and nested ones are removed by the Feito–Torres
 /// inclusion test (kept in FragmentContours::inner for display). Ordered by label, then piece.

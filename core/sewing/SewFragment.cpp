@@ -198,10 +198,13 @@ class Sewer {
   /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
   /// crossings and pinched vertices.
   bool repairRound(int round);
+  std::size_t mergeIslands(const std::vector<std::pair<int, int>>& slices,
+                           std::vector<char>& drop) const;
   /// Drops the soup triangles flagged in @p drop, keeping the step log a replay of the soup.
   void dropTriangles(const std::vector<char>& drop);
   void rebuildSlabIndex();
   void dropOpenFlatPieces();
+  bool dropTJunctions();
   /// Joins the whole contours of slice pair (@p k, k + 1) to the holes or contours they face,
   /// or caps them.
   void joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
@@ -933,6 +936,41 @@ void Sewer::dropOpenFlatPieces() {
   if (std::find(drop.begin(), drop.end(), 1) != drop.end()) dropTriangles(drop);
 }
 
+/// Takes out the flat triangles with an edge passing through a point of an open loop of their
+/// slice. Returns whether any went.
+bool Sewer::dropTJunctions() {
+  const std::vector<Triangle>& tris = result_.soup.triangles;
+  std::set<std::pair<PointId, PointId>> halfEdges;
+  for (const Triangle& t : tris)
+    for (int e = 0; e < 3; ++e) halfEdges.insert({t[e], t[(e + 1) % 3]});
+  std::set<PointId> open;
+  for (const auto& [a, b] : halfEdges)
+    if (!halfEdges.count({b, a})) open.insert({a, b});
+  if (open.empty()) return false;
+  std::vector<char> drop(tris.size(), 0);
+  bool any = false;
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const auto [lo, hi] = sliceRange(cloud_, tris[t]);
+    if (lo != hi) continue;
+    for (int e = 0; e < 3 && !drop[t]; ++e) {
+      const PointId a = tris[t][e], b = tris[t][(e + 1) % 3];
+      if (!open.count(a) || !open.count(b)) continue;
+      const Vec2 &pa = cloud_[a].grid, &pb = cloud_[b].grid;
+      for (PointId p : open) {
+        const Vec2& pp = cloud_[p].grid;
+        if (p == a || p == b || cloud_[p].slice != lo || orient(pa, pb, pp) != 0) continue;
+        if ((pp - pa).dot(pb - pa) > 0 && (pp - pb).dot(pa - pb) > 0) {
+          drop[t] = 1;
+          any = true;
+          break;
+        }
+      }
+    }
+  }
+  if (any) dropTriangles(drop);
+  return any;
+}
+
 void Sewer::rebuildSlabIndex() {
   slabIndex_.clear();
   for (std::size_t t = 0; t < result_.soup.size(); ++t) registerTriangle(t);
@@ -1042,6 +1080,80 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
     caps_.push_back({SewKind::Cap, kRootNode, 0.0, sliceOf(contour), contour, {-1, -1}});
 }
 
+/// Islands: components of the soup besides the largest. The piece is one solid (its voxels
+/// connect through faces between slices), so an island was capped on a side where the other
+/// slice has bone: its contour W starts a branch over a contour C that the patches had already
+/// tiled to another contour. For each such cap, the cap and the slice-pair triangles on C near W
+/// are flagged in @p drop; the re-traced hole then holds C's chain with W whole inside it, and
+/// W is keyholed in and tiled as a branch. Returns the caps flagged.
+std::size_t Sewer::mergeIslands(const std::vector<std::pair<int, int>>& slices,
+                                std::vector<char>& drop) const {
+  const std::vector<Triangle>& tris = result_.soup.triangles;
+  if (tris.empty()) return 0;
+  const std::vector<std::size_t> component = componentLabels(tris.size(), buildEdgeTable(tris));
+  std::map<std::size_t, std::size_t> sizes;
+  for (std::size_t c : component) ++sizes[c];
+  if (sizes.size() < 2) return 0;
+  const std::size_t largest =
+      std::max_element(sizes.begin(), sizes.end(), [](const auto& a, const auto& b) {
+        return a.second < b.second;
+      })->first;
+  // The island contours with a cap, and the slice each cap faces.
+  std::map<std::uint32_t, std::set<int>> facing;  // contour -> slices its triangles reach
+  std::set<std::uint32_t> capped;
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    if (component[t] == largest) continue;
+    const auto [lo, hi] = slices[t];
+    for (PointId v : tris[t]) {
+      const std::uint32_t c = cloud_[v].contour;
+      if (lo == hi)
+        capped.insert(c);
+      else
+        facing[c].insert(cloud_[v].slice == lo ? hi : lo);
+    }
+  }
+  std::size_t merged = 0;
+  for (std::uint32_t c : capped) {
+    const PointId first = cloud_.contourStart[c], end = cloud_.contourStart[c + 1];
+    const int s = cloud_[first].slice;
+    const std::set<int>& reached = facing[c];
+    if (reached.size() != 1) continue;  // capped on both sides: the contour is a flat sliver
+    const int other = 2 * s - *reached.begin();
+    auto it = contoursBySlice_.find(other);
+    if (it == contoursBySlice_.end()) continue;
+    std::vector<PointId> w;
+    for (PointId v = first; v < end; ++v) w.push_back(v);
+    Vec2 lo = cloud_[first].grid, hi = lo;
+    for (PointId v : w) lo = lo.cwiseMin(cloud_[v].grid), hi = hi.cwiseMax(cloud_[v].grid);
+    lo.array() -= 1.5;
+    hi.array() += 1.5;
+    for (std::uint32_t d : it->second) {
+      std::vector<PointId> polygon;
+      for (PointId v = cloud_.contourStart[d]; v < cloud_.contourStart[d + 1]; ++v)
+        polygon.push_back(v);
+      if (!interiorsOverlap(cloud_, w, polygon)) continue;
+      ++merged;
+      const int slab = std::min(s, other);
+      for (std::size_t t = 0; t < tris.size(); ++t) {
+        const auto [tlo, thi] = slices[t];
+        if (tlo == thi) {
+          if (tlo == s && component[t] != largest && cloud_[tris[t][0]].contour == c) drop[t] = 1;
+          continue;
+        }
+        if (tlo != slab) continue;
+        for (PointId v : tris[t]) {
+          const Vec2& g = cloud_[v].grid;
+          if (cloud_[v].contour == d && g.x() >= lo.x() && g.y() >= lo.y() && g.x() <= hi.x() &&
+              g.y() <= hi.y())
+            drop[t] = 1;
+        }
+      }
+      break;
+    }
+  }
+  return merged;
+}
+
 bool Sewer::repairRound(int round) {
   // Found on the whole soup, exactly, as the validators will: crossing pairs and vertices whose
   // triangles form more than one fan. Either defect sits in one or two slice pairs; the fix is
@@ -1078,6 +1190,7 @@ bool Sewer::repairRound(int round) {
       if (slices[t].first == slices[t].second) drop[t] = 1;
   const std::vector<PointId> pinched = nonManifoldVertices(tris);
   defects += pinched.size();
+  defects += mergeIslands(slices, drop);
   if (defects == 0) return true;
   if (!best_ || defects < best_->counts.unrepaired) {
     best_ = result_;  // the least defective soup so far, kept should later rounds do worse
@@ -1281,6 +1394,30 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
 
   dropOpenFlatPieces();  // on the soup kept (the last or the least defective)
 
+  // The soup kept may be an earlier round's, with loops that round's fallback could not close
+  // then (their half-edges were taken by triangles since dropped). Once more on it, with the
+  // guard and the slab index rebuilt for it; crossings the new triangles make are counted.
+  // A loop of three collinear contour points cannot be closed: a flat triangle beside it has
+  // an edge through its middle point (a T-junction). That triangle goes, and the larger loop it
+  // leaves is closed instead.
+  if (options_.fallback && countBoundaryEdges(result_.soup.triangles) > 0) {
+    guard_ = HalfEdgeGuard{};
+    if (guard_.tryAdd(result_.soup.triangles)) {
+      rebuildSlabIndex();
+      const std::size_t from = result_.soup.size();
+      runFallback();
+      if (dropTJunctions()) {
+        guard_ = HalfEdgeGuard{};
+        guard_.tryAdd(result_.soup.triangles);
+        rebuildSlabIndex();
+        runFallback();
+      }
+      result_.counts.unrepaired += selfIntersectingPairs(positions_, result_.soup.triangles,
+                                                         std::min(from, result_.soup.size()))
+                                       .size();
+    }
+  }
+
   if (isMirrored(cloud_.frame))
     for (Triangle& t : result_.soup.triangles) t = flipped(t);
   return std::move(result_);
@@ -1294,11 +1431,12 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
   validate(options);
   // The sewing is a chain of local choices (which bridge, which tiling), and a choice that is
   // right on one piece can start a cascade on another. So the strategies run in turn, from the
-  // fullest to the paper's plain rules, until one gives a closed, manifold, non-crossing soup;
-  // if none does, the least defective is kept: open or non-manifold edges first, then crossing
-  // pairs and pinched vertices. A valid first strategy costs nothing more.
+  // fullest to the paper's plain rules, until one gives a closed, manifold, non-crossing soup of
+  // one component; if none does, the least defective is kept. A valid first strategy costs
+  // nothing more.
+  using Defects = std::tuple<std::size_t, std::size_t, std::size_t>;
   std::optional<SewingResult> best;
-  std::pair<std::size_t, std::size_t> bestDefects;
+  Defects bestDefects;
   std::size_t runs = 0;
   for (int s = 0; s < kSewingStrategyCount; ++s) {
     ++runs;
@@ -1306,16 +1444,16 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     SewingResult result = sewer.run(patchesPerLeaf);
     result.counts.strategy = s;
     const std::span<const Triangle> tris = result.soup.triangles;
-    // A piece is one connected solid, so a soup of several components split it somewhere.
-    const std::pair<std::size_t, std::size_t> defects{
-        countBoundaryEdges(tris) + countNonManifoldEdges(tris) + countNonManifoldVertices(tris) +
-            (tris.empty() ? 0 : countComponents(tris) - 1),
-        result.counts.unrepaired};
+    // In order: open or non-manifold (no solid at all), crossing pairs, then extra components
+    // (a piece is one connected solid, so several closed surfaces split it somewhere).
+    const Defects defects{
+        countBoundaryEdges(tris) + countNonManifoldEdges(tris) + countNonManifoldVertices(tris),
+        result.counts.unrepaired, tris.empty() ? 0 : countComponents(tris) - 1};
     if (!best || defects < bestDefects) {
       best = std::move(result);
       bestDefects = defects;
     }
-    if (bestDefects == std::pair<std::size_t, std::size_t>{0, 0}) break;
+    if (bestDefects == Defects{0, 0, 0}) break;
   }
   best->counts.strategiesRun = static_cast<int>(runs);
   return std::move(*best);

@@ -67,7 +67,7 @@ TEST(ContourExtraction, IslandInsideAHoleIsRemovedToo) {
   ContourOptions options;
   options.minPieceVoxels = 1;
   const auto fragments = extractContours(*labels, options);
-  // The island is its own 26-connected piece, and on its own it is an outer contour.
+  // The island is its own piece, and on its own it is an outer contour.
   ASSERT_EQ(fragments.size(), 2u);
   EXPECT_EQ(fragments[0].contours.size(), 1u);
   EXPECT_EQ(fragments[0].inner.size(), 1u);
@@ -115,6 +115,25 @@ TEST(ContourExtraction, PiecesAndLabelsAreSeparateAndDiagonalsConnect) {
   EXPECT_EQ(fragments[0].contours[1].slice, 1);
   options.labels = {2};
   EXPECT_EQ(extractContours(*labels, options).size(), 1u);
+}
+
+TEST(ContourExtraction, PiecesJoinDiagonalsWithinASliceAndFacesBetweenSlices) {
+  // Slice 0: a pixel pair touching at a corner (one region for marching squares). Slice 1: a
+  // pixel over the first (a face between slices: the same piece), and one that touches the
+  // second only along an edge across the slices (its contour never overlaps theirs: a piece of
+  // its own). Slice 2: a pixel touching slice 1's lone pixel only at a corner (its own piece).
+  const auto labels = labelMap({{"1....", ".1...", ".....", "....."},
+                                {"1....", "..1..", ".....", "....."},
+                                {".....", ".....", "...1.", "....."}});
+  const auto pieces = labelPieces(*labels, voxelPieces());
+  ASSERT_EQ(pieces.size(), 3u);
+  EXPECT_EQ(pieces[0].voxels, 3);
+  EXPECT_EQ(pieces[1].voxels, 1);
+  EXPECT_EQ(pieces[2].voxels, 1);
+  // The big piece's mesh-to-be: one contour per slice, the two of slice 0 joined into one.
+  const auto fragments = extractContours(*labels, voxelPieces());
+  ASSERT_EQ(fragments.size(), 3u);
+  EXPECT_EQ(fragments[0].contours.size(), 2u);
 }
 
 TEST(ContourExtraction, PhysicalCoordinatesFollowTheGrid) {

@@ -3,4 +3,4 @@ fragmesh_add_test(test_pipeline
   LINKS fragmesh::pipeline fragmesh::phantom LABELS unit)
 fragmesh_add_test(test_pipeline_realdata
   SOURCES RealDataMeshTest.cpp
-  LINKS fragmesh::pipeline LABELS realdata)
+  LINKS fragmesh::pipeline fragmesh::compare LABELS realdata)

@@ -1,6 +1,8 @@
 // The meshing engine on real CT (../shared/data): every piece of every ground-truth label of the
 // fractured pelves. Skips with a message naming the folder when the data is absent.
+#include "core/compare/MarchingCubes.h"
 #include "core/imaging/ImageIO.h"
+#include "core/mesh/Validate.h"
 #include "core/pipeline/Pipeline.h"
 #include "tests/tetratree/TreeInvariants.h"
 
@@ -32,9 +34,9 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
   ASSERT_FALSE(pipeline.pieces().empty());
   const auto spacing = pipeline.labels()->GetSpacing();
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
-  std::size_t large = 0, valid = 0, crossings = 0;
-  for (const auto& piece : pipeline.pieces()) {
-    const FragmentMesher& m = *piece;
+  std::size_t large = 0;
+  for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
+    const FragmentMesher& m = *pipeline.pieces()[i];
     SCOPED_TRACE("label " + std::to_string(m.contours().label) + " piece " +
                  std::to_string(m.contours().piece));
     // The tetra-tree partitions the real points and its envelopes hold them (issue 3).
@@ -56,22 +58,24 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
     EXPECT_EQ(r.degenerate, 0u);
     EXPECT_EQ(r.duplicates, 0u);
     if (double(m.contours().voxels) * voxelMm3 >= 1000.0) {
+      // Issue 5's acceptance, every large piece: a closed, 2-manifold, outward surface with no
+      // crossing pair and one component, enclosing the solid its outer contours bound (marching
+      // cubes on the slice-filled mask) to 1 %.
       EXPECT_TRUE(r.closed);
       EXPECT_TRUE(r.manifold) << r.nonManifoldEdges << " edges, " << r.nonManifoldVertices
                               << " vertices";
-      EXPECT_GT(r.volumeMm3, 0.0);
+      EXPECT_TRUE(r.outward);
+      EXPECT_EQ(r.selfIntersections, 0u);
+      EXPECT_EQ(r.components, 1u);
+      const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
+      const double mcVolume = signedVolume(mc.positions, mc.triangles);
+      EXPECT_NEAR(r.volumeMm3 / mcVolume, 1.0, 0.01) << r.volumeMm3 << " vs " << mcVolume;
       ++large;
-      if (r.closed && r.manifold && r.outward && r.selfIntersections == 0) ++valid;
-      crossings += r.selfIntersections;
     }
   }
-  // Measured with the sewing repair (2026-12-13): 001 has 3 of its 4 large pieces valid (the
-  // sacrum-side label 1 keeps 27 crossing pairs in saddle fills), 002 4 of 5 (label 1: 60).
-  // These bounds catch a regression; raise them as the remaining saddles are solved.
-  std::printf("%s: %zu of %zu large pieces valid, %zu crossing pairs\n", GetParam().c_str(), valid,
-              large, crossings);
-  EXPECT_GE(valid + 1, large) << "at most one large piece may still have crossings";
-  EXPECT_LE(crossings, 100u);
+  // Measured (2026-12-13, sewing strategies, cleft bridges, ledges, island merging): every large
+  // piece of 001 (4) and 002 (5) valid, one component, volume within 0.4 % of the outer MC's.
+  EXPECT_GE(large, 4u);
 }
 
 INSTANTIATE_TEST_SUITE_P(RealData, PelvisMesh, ::testing::Values("001", "002"));
@@ -88,7 +92,7 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
   ASSERT_GE(pipeline.pieces().size(), 10u);
   const auto spacing = pipeline.labels()->GetSpacing();
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
-  std::size_t large = 0, closed = 0, valid = 0, flatDropped = 0;
+  std::size_t large = 0, closed = 0, valid = 0, single = 0, flatDropped = 0;
   for (const auto& piece : pipeline.pieces()) {
     const FragmentMesher& m = *piece;
     SCOPED_TRACE("label " + std::to_string(m.contours().label));
@@ -99,16 +103,23 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     flatDropped += m.sewing().counts.flatPiecesDropped;
     if (double(m.contours().voxels) * voxelMm3 < 1000.0) continue;
     ++large;
+    EXPECT_TRUE(r.closed);
     EXPECT_TRUE(r.manifold);
+    EXPECT_TRUE(r.outward);
+    EXPECT_EQ(r.selfIntersections, 0u);
     closed += r.closed;
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
+    single += r.components == 1;
   }
-  // Measured (2026-12-13): 16 large pieces, all closed and manifold, 8 valid; taking out
-  // dangling flat caps (8 of them) made labels 3, 4, 8 and 11 close.
-  std::printf("abdomen: %zu large pieces, %zu closed, %zu valid; %zu flat pieces dropped\n", large,
-              closed, valid, flatDropped);
-  EXPECT_EQ(closed, large);
-  EXPECT_GE(valid, 5u);
+  // Measured (2026-12-13): 17 large pieces, all closed, manifold and free of crossings; 15 of
+  // them one component (labels 3 and 5 keep an island each).
+  std::printf(
+      "abdomen: %zu large pieces, %zu closed, %zu valid, %zu of one component; %zu flat "
+      "pieces dropped\n",
+      large, closed, valid, single, flatDropped);
+  EXPECT_GE(large, 15u);
+  EXPECT_EQ(valid, large);
+  EXPECT_GE(single + 2, large);
 }
 
 }  // namespace
