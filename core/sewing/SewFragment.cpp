@@ -244,9 +244,8 @@ class Sewer {
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
   SewingStrategy strategy_;
-  bool inOverhang_ = false;
-  int fillDepth_ =
-      0;  ///< fillHole calls on the stack        ///< fillOverhang is running (no nested ledges)
+  bool inOverhang_ = false;  ///< fillOverhang is running (no nested ledges)
+  int fillDepth_ = 0;        ///< fillHole calls on the stack
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
   std::optional<SewingResult> best_;  ///< the repair's least defective soup (counts.unrepaired)
