@@ -18,6 +18,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <span>
@@ -90,7 +91,7 @@ double distanceMm(const PointCloud& cloud, PointId a, PointId b) {
 }
 
 /// Crossing-number point-in-polygon on grid coordinates.
-bool insideGrid(const PointCloud& cloud, const Vec2& p, const std::vector<PointId>& polygon) {
+bool insideGrid(const PointCloud& cloud, const Vec2& p, std::span<const PointId> polygon) {
   bool in = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
     const Vec2& a = cloud[polygon[i]].grid;
@@ -135,7 +136,7 @@ bool strictlyInsideGrid(const PointCloud& cloud, const Vec2& p, std::span<const 
     const Vec2 &a = cloud[polygon[i]].grid, &b = cloud[polygon[j]].grid;
     if (orient(a, b, p) == 0 && (p - a).dot(p - b) <= 0) return false;
   }
-  return insideGrid(cloud, p, std::vector<PointId>(polygon.begin(), polygon.end()));
+  return insideGrid(cloud, p, polygon);
 }
 
 /// A point strictly inside a contour: the centroid of its first ear.
@@ -187,6 +188,10 @@ class Sewer {
   /// the other slice's.
   bool chordRegions(PointId a, PointId b, int k, bool& insideOwn, bool& insideOther) const;
   bool bridgeInCleft(PointId a, PointId b, int k) const;
+  /// The ids of contour @p c, in loop order.
+  std::vector<PointId> contourIds(std::uint32_t c) const;
+  /// The first contour of @p slice whose region overlaps @p contour's (interiorsOverlap).
+  std::optional<std::uint32_t> facedContour(std::span<const PointId> contour, int slice) const;
   bool fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                     std::vector<std::vector<PointId>>& polylines, bool& branched);
   void planSlab(int k, const std::vector<std::uint32_t>& lower,
@@ -244,8 +249,8 @@ class Sewer {
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
   SewingStrategy strategy_;
-  bool inOverhang_ = false;  ///< fillOverhang is running (no nested ledges)
-  int fillDepth_ = 0;        ///< fillHole calls on the stack
+  bool inOverhang_ = false;       ///< fillOverhang is running (no nested ledges)
+  int fillDepth_ = 0;             ///< fillHole calls on the stack
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
   std::optional<SewingResult> best_;  ///< the repair's least defective soup (counts.unrepaired)
@@ -545,14 +550,8 @@ void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
   }
 }
 
-/// Whether a saddle's bridge a-b (two points of one slice) lies in the cleft between the
-/// branches: the region of the slice pair's projection that one slice covers and the other does
-/// not. Between two branches of slice k + 1 over one contour of slice k, that is inside slice k
-/// and outside slice k + 1; between two contours of one slice under one contour of the other, the
-/// reverse. There the surface really does run from one branch to the other, nearly flat; a
-/// bridge elsewhere spans empty space or the bone's inside, and its strips fold (crossing pairs)
-/// or stand far from the true surface (Hausdorff distance to marching cubes). The test: the
-/// chord meets no contour edge of either slice, and its midpoint is in one slice's region only.
+/// One pass over both slices' contour edges: the midpoint's crossing number per slice, and the
+/// chord against each edge near it.
 bool Sewer::chordRegions(PointId a, PointId b, int k, bool& insideOwn, bool& insideOther) const {
   const Vec2 &p = cloud_[a].grid, &q = cloud_[b].grid;
   const Vec2 lo = p.cwiseMin(q), hi = p.cwiseMax(q), mid = 0.5 * (p + q);
@@ -580,6 +579,20 @@ bool Sewer::chordRegions(PointId a, PointId b, int k, bool& insideOwn, bool& ins
   insideOwn = inside[own];
   insideOther = inside[1 - own];
   return true;
+}
+
+std::vector<PointId> Sewer::contourIds(std::uint32_t c) const {
+  std::vector<PointId> ids(cloud_.contourStart[c + 1] - cloud_.contourStart[c]);
+  std::iota(ids.begin(), ids.end(), cloud_.contourStart[c]);
+  return ids;
+}
+
+std::optional<std::uint32_t> Sewer::facedContour(std::span<const PointId> contour,
+                                                 int slice) const {
+  if (auto it = contoursBySlice_.find(slice); it != contoursBySlice_.end())
+    for (std::uint32_t c : it->second)
+      if (interiorsOverlap(cloud_, contour, contourIds(c))) return c;
+  return std::nullopt;
 }
 
 /// Whether a saddle's bridge a-b (two points of one slice) lies in the cleft between the
@@ -733,10 +746,10 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   // whose two strips cross nothing wins. The cleft test runs on the closest few only: it walks
   // both slices' contours.
   const std::size_t kBridgesTried = bridgesTried_;
-  std::sort(bridges.begin(), bridges.end());
   {
     constexpr double kOutside = 1e12;
     const std::size_t limit = std::min(bridges.size(), 8 * kBridgesTried);
+    std::partial_sort(bridges.begin(), bridges.begin() + static_cast<long>(limit), bridges.end());
     std::size_t examined = 0, inCleft = 0;
     for (; examined < limit && inCleft < kBridgesTried; ++examined) {
       auto& [d, bi, bj] = bridges[examined];
@@ -939,12 +952,10 @@ void Sewer::dropOpenFlatPieces() {
 /// slice. Returns whether any went.
 bool Sewer::dropTJunctions() {
   const std::vector<Triangle>& tris = result_.soup.triangles;
-  std::set<std::pair<PointId, PointId>> halfEdges;
-  for (const Triangle& t : tris)
-    for (int e = 0; e < 3; ++e) halfEdges.insert({t[e], t[(e + 1) % 3]});
-  std::set<PointId> open;
-  for (const auto& [a, b] : halfEdges)
-    if (!halfEdges.count({b, a})) open.insert({a, b});
+  const EdgeTable table = buildEdgeTable(tris);
+  std::set<PointId> open;  // the ends of the boundary edges
+  for (std::size_t g = 0; g < table.edgeCount(); ++g)
+    if (const auto uses = table.edge(g); uses.size() == 1) open.insert({uses[0].lo, uses[0].hi});
   if (open.empty()) return false;
   std::vector<char> drop(tris.size(), 0);
   bool any = false;
@@ -1013,16 +1024,7 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
     std::vector<std::vector<PointId>> facingSomething;
     for (std::vector<PointId>& contour : whole) {
       const int other = sliceOf(contour) == k ? k + 1 : k;
-      bool faces = false;
-      if (auto it = contoursBySlice_.find(other); it != contoursBySlice_.end())
-        for (std::uint32_t c = 0; c < it->second.size() && !faces; ++c) {
-          std::vector<PointId> polygon;
-          for (PointId v = cloud_.contourStart[it->second[c]];
-               v < cloud_.contourStart[it->second[c] + 1]; ++v)
-            polygon.push_back(v);
-          faces = interiorsOverlap(cloud_, contour, polygon);
-        }
-      if (faces || !strategy_.regionTests)
+      if (!strategy_.regionTests || facedContour(contour, other))
         facingSomething.push_back(std::move(contour));
       else
         caps_.push_back({SewKind::Cap, kRootNode, 0.0, sliceOf(contour), contour, {-1, -1}});
@@ -1113,41 +1115,33 @@ std::size_t Sewer::mergeIslands(const std::vector<std::pair<int, int>>& slices,
   }
   std::size_t merged = 0;
   for (std::uint32_t c : capped) {
-    const PointId first = cloud_.contourStart[c], end = cloud_.contourStart[c + 1];
+    const PointId first = cloud_.contourStart[c];
     const int s = cloud_[first].slice;
     const std::set<int>& reached = facing[c];
     if (reached.size() != 1) continue;  // capped on both sides: the contour is a flat sliver
     const int other = 2 * s - *reached.begin();
-    auto it = contoursBySlice_.find(other);
-    if (it == contoursBySlice_.end()) continue;
-    std::vector<PointId> w;
-    for (PointId v = first; v < end; ++v) w.push_back(v);
+    const std::vector<PointId> w = contourIds(c);
+    const std::optional<std::uint32_t> d = facedContour(w, other);
+    if (!d) continue;
     Vec2 lo = cloud_[first].grid, hi = lo;
     for (PointId v : w) lo = lo.cwiseMin(cloud_[v].grid), hi = hi.cwiseMax(cloud_[v].grid);
     lo.array() -= 1.5;
     hi.array() += 1.5;
-    for (std::uint32_t d : it->second) {
-      std::vector<PointId> polygon;
-      for (PointId v = cloud_.contourStart[d]; v < cloud_.contourStart[d + 1]; ++v)
-        polygon.push_back(v);
-      if (!interiorsOverlap(cloud_, w, polygon)) continue;
-      ++merged;
-      const int slab = std::min(s, other);
-      for (std::size_t t = 0; t < tris.size(); ++t) {
-        const auto [tlo, thi] = slices[t];
-        if (tlo == thi) {
-          if (tlo == s && component[t] != largest && cloud_[tris[t][0]].contour == c) drop[t] = 1;
-          continue;
-        }
-        if (tlo != slab) continue;
-        for (PointId v : tris[t]) {
-          const Vec2& g = cloud_[v].grid;
-          if (cloud_[v].contour == d && g.x() >= lo.x() && g.y() >= lo.y() && g.x() <= hi.x() &&
-              g.y() <= hi.y())
-            drop[t] = 1;
-        }
+    ++merged;
+    const int slab = std::min(s, other);
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const auto [tlo, thi] = slices[t];
+      if (tlo == thi) {
+        if (tlo == s && component[t] != largest && cloud_[tris[t][0]].contour == c) drop[t] = 1;
+        continue;
       }
-      break;
+      if (tlo != slab) continue;
+      for (PointId v : tris[t]) {
+        const Vec2& g = cloud_[v].grid;
+        if (cloud_[v].contour == *d && g.x() >= lo.x() && g.y() >= lo.y() && g.x() <= hi.x() &&
+            g.y() <= hi.y())
+          drop[t] = 1;
+      }
     }
   }
   return merged;
