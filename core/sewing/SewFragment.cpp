@@ -203,8 +203,8 @@ class Sewer {
   /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
   /// crossings and pinched vertices.
   bool repairRound(int round);
-  std::size_t mergeIslands(const std::vector<std::pair<int, int>>& slices,
-                           std::vector<char>& drop) const;
+  std::size_t mergeIslands(const std::vector<std::pair<int, int>>& slices, std::vector<char>& drop,
+                           bool overlaps) const;
   /// Drops the soup triangles flagged in @p drop, keeping the step log a replay of the soup.
   void dropTriangles(const std::vector<char>& drop);
   void rebuildSlabIndex();
@@ -1086,9 +1086,10 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
 /// slice has bone: its contour W starts a branch over a contour C that the patches had already
 /// tiled to another contour. For each such cap, the cap and the slice-pair triangles on C near W
 /// are flagged in @p drop; the re-traced hole then holds C's chain with W whole inside it, and
-/// W is keyholed in and tiled as a branch. Returns the caps flagged.
+/// W is keyholed in and tiled as a branch. Returns the merges flagged (caps, or with
+/// @p overlaps the overlaps found below when no cap is).
 std::size_t Sewer::mergeIslands(const std::vector<std::pair<int, int>>& slices,
-                                std::vector<char>& drop) const {
+                                std::vector<char>& drop, bool overlaps) const {
   const std::vector<Triangle>& tris = result_.soup.triangles;
   if (tris.empty()) return 0;
   const std::vector<std::size_t> component = componentLabels(tris.size(), buildEdgeTable(tris));
@@ -1114,6 +1115,24 @@ std::size_t Sewer::mergeIslands(const std::vector<std::pair<int, int>>& slices,
     }
   }
   std::size_t merged = 0;
+  // Drops the strips of slab @p slab at contour @p d within the box of island contour @p c.
+  auto dropFacing = [&](std::uint32_t c, std::uint32_t d, int slab) {
+    const std::vector<PointId> w = contourIds(c);
+    Vec2 lo = cloud_[w[0]].grid, hi = lo;
+    for (PointId v : w) lo = lo.cwiseMin(cloud_[v].grid), hi = hi.cwiseMax(cloud_[v].grid);
+    lo.array() -= 1.5;
+    hi.array() += 1.5;
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const auto [tlo, thi] = slices[t];
+      if (tlo == thi || tlo != slab) continue;
+      for (PointId v : tris[t]) {
+        const Vec2& g = cloud_[v].grid;
+        if (cloud_[v].contour == d && g.x() >= lo.x() && g.y() >= lo.y() && g.x() <= hi.x() &&
+            g.y() <= hi.y())
+          drop[t] = 1;
+      }
+    }
+  };
   for (std::uint32_t c : capped) {
     const PointId first = cloud_.contourStart[c];
     const int s = cloud_[first].slice;
@@ -1123,24 +1142,43 @@ std::size_t Sewer::mergeIslands(const std::vector<std::pair<int, int>>& slices,
     const std::vector<PointId> w = contourIds(c);
     const std::optional<std::uint32_t> d = facedContour(w, other);
     if (!d) continue;
-    Vec2 lo = cloud_[first].grid, hi = lo;
-    for (PointId v : w) lo = lo.cwiseMin(cloud_[v].grid), hi = hi.cwiseMax(cloud_[v].grid);
-    lo.array() -= 1.5;
-    hi.array() += 1.5;
     ++merged;
-    const int slab = std::min(s, other);
     for (std::size_t t = 0; t < tris.size(); ++t) {
       const auto [tlo, thi] = slices[t];
-      if (tlo == thi) {
-        if (tlo == s && component[t] != largest && cloud_[tris[t][0]].contour == c) drop[t] = 1;
-        continue;
-      }
-      if (tlo != slab) continue;
-      for (PointId v : tris[t]) {
-        const Vec2& g = cloud_[v].grid;
-        if (cloud_[v].contour == *d && g.x() >= lo.x() && g.y() >= lo.y() && g.x() <= hi.x() &&
-            g.y() <= hi.y())
-          drop[t] = 1;
+      if (tlo == thi && tlo == s && component[t] != largest && cloud_[tris[t][0]].contour == c)
+        drop[t] = 1;
+    }
+    dropFacing(c, *d, std::min(s, other));
+  }
+  if (merged > 0 || !overlaps) return merged;
+  // An island with no such cap: one of its contours overlaps a contour of the largest
+  // component on an adjacent slice, but each was tiled to another partner there (a branch the
+  // plan did not see: abdomen-ct, a one-voxel overlap at the end of a thin spur). The island's
+  // strips in that slice pair go, with the facing strips of the other contour, and the hole
+  // they leave is re-tiled as a branch.
+  std::vector<char> inLargest(cloud_.contourCount(), 0);
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    if (component[t] == largest)
+      for (PointId v : tris[t]) inLargest[cloud_[v].contour] = 1;
+  std::set<std::uint32_t> island;
+  for (const auto& [c, reached] : facing) island.insert(c);
+  island.insert(capped.begin(), capped.end());
+  for (std::uint32_t c : island) {
+    if (inLargest[c]) continue;
+    const int s = cloud_[cloud_.contourStart[c]].slice;
+    const std::vector<PointId> w = contourIds(c);
+    for (const int other : {s - 1, s + 1}) {
+      auto it = contoursBySlice_.find(other);
+      if (it == contoursBySlice_.end()) continue;
+      for (std::uint32_t d : it->second) {
+        if (!inLargest[d] || !interiorsOverlap(cloud_, w, contourIds(d))) continue;
+        ++merged;
+        const int slab = std::min(s, other);
+        for (std::size_t t = 0; t < tris.size(); ++t)
+          if (slices[t].first == slab && slices[t].second == slab + 1 && component[t] != largest)
+            for (PointId v : tris[t])
+              if (cloud_[v].contour == c) drop[t] = 1;
+        dropFacing(c, d, slab);
       }
     }
   }
@@ -1183,7 +1221,9 @@ bool Sewer::repairRound(int round) {
       if (slices[t].first == slices[t].second) drop[t] = 1;
   const std::vector<PointId> pinched = nonManifoldVertices(tris);
   defects += pinched.size();
-  defects += mergeIslands(slices, drop);
+  // The islands' overlap merges only on an otherwise clean soup: amid other repairs an island
+  // may be a passing state, and its merge would take out strips the repair needs.
+  defects += mergeIslands(slices, drop, defects == 0);
   if (defects == 0) return true;
   if (!best_ || defects < best_->counts.unrepaired) {
     best_ = result_;  // the least defective soup so far, kept should later rounds do worse

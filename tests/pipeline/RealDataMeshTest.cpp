@@ -111,15 +111,16 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
     single += r.components == 1;
   }
-  // Measured (2026-12-13): 17 large pieces, all closed, manifold and free of crossings; 15 of
-  // them one component (labels 3 and 5 keep an island each).
+  // Measured (2026-12-13, fifth session): 17 large pieces, all closed, manifold and free of
+  // crossings; 16 of them one component (label 3 keeps an island; label 5's joins through the
+  // overlap merge).
   std::printf(
       "abdomen: %zu large pieces, %zu closed, %zu valid, %zu of one component; %zu flat "
       "pieces dropped\n",
       large, closed, valid, single, flatDropped);
   EXPECT_GE(large, 15u);
   EXPECT_EQ(valid, large);
-  EXPECT_GE(single + 2, large);
+  EXPECT_GE(single + 1, large);
 }
 
 }  // namespace
