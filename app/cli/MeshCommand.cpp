@@ -45,6 +45,7 @@ json sewingJson(const SewingResult& s) {
           {"unrepaired", s.counts.unrepaired},
           {"flat_contours", s.counts.flatContours},
           {"dropped_flat_pieces", s.counts.flatPiecesDropped},
+          {"polished_fans", s.counts.polishedFans},
           {"strategy", s.counts.strategy},
           {"strategies_run", s.counts.strategiesRun}};
 }

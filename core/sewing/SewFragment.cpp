@@ -90,16 +90,17 @@ double distanceMm(const PointCloud& cloud, PointId a, PointId b) {
   return (cloud[a].position - cloud[b].position).norm();
 }
 
+/// Whether edge a-b crosses the ray from @p p towards +x: one step of the crossing number.
+bool crossesRay(const Vec2& a, const Vec2& b, const Vec2& p) {
+  return (a.y() > p.y()) != (b.y() > p.y()) &&
+         p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x();
+}
+
 /// Crossing-number point-in-polygon on grid coordinates.
 bool insideGrid(const PointCloud& cloud, const Vec2& p, std::span<const PointId> polygon) {
   bool in = false;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const Vec2& a = cloud[polygon[i]].grid;
-    const Vec2& b = cloud[polygon[j]].grid;
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      in = !in;
-  }
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
+    if (crossesRay(cloud[polygon[i]].grid, cloud[polygon[j]].grid, p)) in = !in;
   return in;
 }
 
@@ -162,6 +163,36 @@ bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
   return false;
 }
 
+/// The boundary of @p tris as one loop, in the order of its half-edges; nullopt unless the
+/// boundary is one simple loop (the triangles form a disk).
+std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris) {
+  std::set<std::pair<PointId, PointId>> half;
+  for (const Triangle& t : tris)
+    for (int e = 0; e < 3; ++e) half.insert({t[e], t[(e + 1) % 3]});
+  std::unordered_map<PointId, PointId> next;
+  for (const auto& [a, b] : half)
+    if (!half.count({b, a}) && !next.emplace(a, b).second) return std::nullopt;
+  if (next.empty()) return std::nullopt;
+  std::vector<PointId> loop{next.begin()->first};
+  for (;;) {
+    const auto it = next.find(loop.back());
+    if (it == next.end()) return std::nullopt;
+    if (it->second == loop.front()) break;
+    if (loop.size() == next.size()) return std::nullopt;
+    loop.push_back(it->second);
+  }
+  if (loop.size() != next.size()) return std::nullopt;
+  return loop;
+}
+
+/// Past this many fillHole calls a job gives up (see Sewer::fillBudget_).
+constexpr std::size_t kFillBudget = 2000;
+
+/// Stray area (Sewer::strayArea, grid units) above which a fan is re-filled with its lobe or bay
+/// capped: a region some voxels wide, where the fan stands a voxel or more from the true
+/// surface, not a corner's sliver.
+constexpr double kStrayArea = 16.0;
+
 class Sewer {
  public:
   Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options,
@@ -192,8 +223,22 @@ class Sewer {
   std::vector<PointId> contourIds(std::uint32_t c) const;
   /// The first contour of @p slice whose region overlaps @p contour's (interiorsOverlap).
   std::optional<std::uint32_t> facedContour(std::span<const PointId> contour, int slice) const;
+  /// Whether @p p (grid coordinates) lies inside the region of @p slice's contours.
+  bool insideSlice(const Vec2& p, int slice) const;
+  /// The projected area (grid units) of @p tris' wide slice-pair triangles that stand where no
+  /// surface is: centroid inside both slices' regions (the bone's inside) or outside both
+  /// (empty space). A strip between two contours lies where exactly one slice has bone.
+  double strayArea(std::span<const Triangle> tris, int k) const;
+  /// Why a ledge is looked for: every strip folds (shortest ledges first, the first that tiles
+  /// wins), or the strip is a fan standing over empty space or bone (longest ledges first, one
+  /// that takes most of the stray area away wins).
+  enum class LedgeSearch { Folds, Strays };
   bool fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
-                    std::vector<std::vector<PointId>>& polylines, bool& branched);
+                    std::vector<std::vector<PointId>>& polylines, bool& branched,
+                    LedgeSearch search, double strayBefore = 0.0);
+  /// Re-fills the seams and branches whose triangles stray (strayArea), on a clean soup, with
+  /// their lobes and bays capped; see the definition.
+  void polishStrayFans();
   void planSlab(int k, const std::vector<std::uint32_t>& lower,
                 const std::vector<std::uint32_t>& upper);
   void runJob(const Job& job);
@@ -250,6 +295,7 @@ class Sewer {
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
   SewingStrategy strategy_;
   bool inOverhang_ = false;       ///< fillOverhang is running (no nested ledges)
+  bool polishing_ = false;        ///< polishStrayFans is re-filling (stray fans get ledges)
   int fillDepth_ = 0;             ///< fillHole calls on the stack
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
@@ -565,9 +611,7 @@ bool Sewer::chordRegions(PointId a, PointId b, int k, bool& insideOwn, bool& ins
         const Vec2& e0 = cloud_[v].grid;
         const Vec2& e1 = cloud_[v + 1 < end ? v + 1 : first].grid;
         // Crossing number for the midpoint, then the chord against the edge.
-        if ((e0.y() > mid.y()) != (e1.y() > mid.y()) &&
-            mid.x() < (e1.x() - e0.x()) * (mid.y() - e0.y()) / (e1.y() - e0.y()) + e0.x())
-          inside[side] = !inside[side];
+        if (crossesRay(e0, e1, mid)) inside[side] = !inside[side];
         if (std::max(e0.x(), e1.x()) < lo.x() || std::min(e0.x(), e1.x()) > hi.x() ||
             std::max(e0.y(), e1.y()) < lo.y() || std::min(e0.y(), e1.y()) > hi.y())
           continue;
@@ -608,6 +652,39 @@ bool Sewer::bridgeInCleft(PointId a, PointId b, int k) const {
   return chordRegions(a, b, k, own, other) && own != other;
 }
 
+bool Sewer::insideSlice(const Vec2& p, int slice) const {
+  bool in = false;
+  auto it = contoursBySlice_.find(slice);
+  if (it == contoursBySlice_.end()) return false;
+  for (std::uint32_t c : it->second) {
+    const PointId first = cloud_.contourStart[c], end = cloud_.contourStart[c + 1];
+    for (PointId v = first; v < end; ++v) {
+      if (crossesRay(cloud_[v].grid, cloud_[v + 1 < end ? v + 1 : first].grid, p)) in = !in;
+    }
+  }
+  return in;
+}
+
+double Sewer::strayArea(std::span<const Triangle> tris, int k) const {
+  // Only triangles with a rung (an edge between the slices) longer than this many voxels in
+  // plane: between neighbouring contours rungs are about one voxel, and the region tests walk
+  // both slices.
+  constexpr double kWideRung = 2.0;
+  double area = 0.0;
+  for (const Triangle& t : tris) {
+    double rung = 0.0;
+    for (int e = 0; e < 3; ++e) {
+      const auto &p = cloud_[t[e]], &q = cloud_[t[(e + 1) % 3]];
+      if (p.slice != q.slice) rung = std::max(rung, (p.grid - q.grid).norm());
+    }
+    if (rung <= kWideRung) continue;
+    const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
+    if (insideSlice(c, k) == insideSlice(c, k + 1))
+      area += 0.5 * std::abs(orient(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid));
+  }
+  return area;
+}
+
 /// An overhang: part of one slice's chain of a hole reaches over a region where the other slice
 /// has no bone (a ledge beginning at slice k + 1, or ending at slice k). A strip from that long
 /// chain to the short chain facing it is a fan that folds over itself however it is chosen; the
@@ -615,20 +692,31 @@ bool Sewer::bridgeInCleft(PointId a, PointId b, int k) const {
 /// inside its own slice's region and outside the other's, capped flat over its own points (ear
 /// clipping, no new vertex), and the rest of the hole is tiled as usual. Shortest ledges first
 /// (on the pelves the ledges that work span 2 to 60 points, and the search stays cheap); tried
-/// only when every strip tiling of the hole crosses the slab.
+/// only when every strip tiling of the hole crosses the slab. For a stray fan
+/// (LedgeSearch::Strays, polishStrayFans) the longest first, the chord may also close a bay
+/// (outside its own slice's region, inside the other's: a ceiling), and a ledge wins only if the
+/// rest's stray area is under half @p strayBefore.
 bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
-                         std::vector<std::vector<PointId>>& polylines, bool& branched) {
-  // Only for a hole as the plan traced it: inside a saddle's bridge trials the search would run
-  // once per bridge tried, and the bridges have their own choice.
-  if (inOverhang_ || !strategy_.ledges || fillDepth_ != 1) return false;
+                         std::vector<std::vector<PointId>>& polylines, bool& branched,
+                         LedgeSearch search, double strayBefore) {
+  // Folds: only for a hole as the plan traced it: inside a saddle's bridge trials the search
+  // would run once per bridge tried, and the bridges have their own choice. Strays: only while
+  // polishing, where a stray fan is mostly found inside a saddle (the sub-hole a bridge leaves).
+  if (inOverhang_) return false;
+  if (search == LedgeSearch::Folds && (!strategy_.ledges || fillDepth_ != 1)) return false;
+  if (search == LedgeSearch::Strays && !polishing_) return false;
   const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
   if (runs.size() != 2) return false;
   inOverhang_ = true;
-  constexpr std::size_t kChordsExamined = 4000, kCapsTried = 8;
+  // A stray fan's lobe or bay is most of the long chain, so its chord is among the longest: a
+  // short search (and the test runs on every fan that strays, so it must stay cheap).
+  const bool longestFirst = search == LedgeSearch::Strays;
+  const std::size_t kChordsExamined = longestFirst ? 300 : 4000, kCapsTried = longestFirst ? 3 : 8;
   std::size_t examined = 0, tried = 0;
   bool filled = false;
   const std::size_t longest = std::max(runs[0].size(), runs[1].size());
-  for (std::size_t gap = 2; gap < longest && !filled; ++gap) {
+  for (std::size_t step = 0; step + 2 < longest && !filled; ++step) {
+    const std::size_t gap = longestFirst ? longest - 1 - step : 2 + step;
     for (std::size_t r = 0; r < 2 && !filled; ++r) {
       const std::vector<PointId>& run = runs[r];
       for (std::size_t a = 0; a + gap < run.size() && !filled; ++a) {
@@ -638,8 +726,13 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
         }
         const std::size_t b = a + gap;
         bool own = false, other = false;
-        if (exists(run[a], run[b]) || !chordRegions(run[a], run[b], k, own, other) || !own || other)
-          continue;
+        {
+          const bool ex = exists(run[a], run[b]);
+          const bool cr = !ex && chordRegions(run[a], run[b], k, own, other);
+          // A ledge is in its own slice's region and outside the other's; a stray fan may also
+          // be over a bay of its slice that the other slice covers (a ceiling).
+          if (ex || !cr || own == other || (!own && search == LedgeSearch::Folds)) continue;
+        }
         const std::vector<PointId> ledge(run.begin() + static_cast<long>(a),
                                          run.begin() + static_cast<long>(b) + 1);
         // Nothing of the other slice may stand under (or over) the ledge.
@@ -662,7 +755,10 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
         std::vector<PointId> rest(run.begin(), run.begin() + static_cast<long>(a) + 1);
         rest.insert(rest.end(), run.begin() + static_cast<long>(b), run.end());
         rest.insert(rest.end(), runs[1 - r].begin(), runs[1 - r].end());
-        if (fillHole(rest, k, out, polylines, branched)) {
+        const std::size_t restFrom = out.size();
+        if (fillHole(rest, k, out, polylines, branched) &&
+            (search == LedgeSearch::Folds ||
+             2.0 * strayArea(std::span<const Triangle>(out).subspan(restFrom), k) < strayBefore)) {
           polylines.push_back(ledge);
           filled = true;
         } else {
@@ -703,14 +799,24 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       auto greedy = tileChains(cloud_, lower, upper, existsFn, 1);
       if (greedy && !crossesSlab(*greedy, k))
         tiles = std::move(greedy);
-      else if (fillOverhang(loop, k, out, polylines, branched))
+      else if (fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Folds))
         return true;
       else if (strict_)
         return false;
       else
         ++result_.counts.crossingFills;
     }
-    if (!tiles || !guard_.tryAdd(*tiles)) return false;
+    if (!tiles) return false;
+    // A fan over empty space or bone (a lobe of one slice reaching past the other's contour,
+    // or a bay of one slice the other covers, tiled to a point or two across): the lobe or bay
+    // capped flat instead, if that takes most of the stray area away. Only while polishing.
+    if (polishing_ && !inOverhang_) {
+      if (const double stray = strayArea(*tiles, k);
+          stray > kStrayArea &&
+          fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray))
+        return true;
+    }
+    if (!guard_.tryAdd(*tiles)) return false;
     out.insert(out.end(), tiles->begin(), tiles->end());
     polylines.push_back(lower);
     polylines.push_back(std::move(upper));
@@ -812,6 +918,87 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   return filled;
 }
 
+/// Stray fans, after the fact. A seam or branch whose strips stand wide over empty space or bone
+/// (strayArea: a lobe of one slice past the other's contour, tiled as a fan to a point or two
+/// across; or a bay that one slice has and the other covers) is re-filled with the lobe or bay
+/// capped flat over its own points (fillOverhang, longest ledges first), and the re-fill is kept
+/// when it takes at least half the stray area away. Marching cubes closes such a lobe flat half
+/// a slice off; the fan stood up to several millimetres from it (pelvis 001 label 1, 002 label 1).
+/// It runs on a clean soup, one step at a time, so a re-fill changes nothing else: the same
+/// boundary loop, its crossings checked against the slice pair and, for the cap, the neighbouring
+/// pair; and the whole polish is undone should the final check find a crossing. During the
+/// sewing itself the same caps started cascades (a cap changes which half-edges later fills may
+/// use), so they wait until here.
+void Sewer::polishStrayFans() {
+  const SewingResult saved = result_;
+  const std::size_t steps = result_.steps.size();
+  std::size_t replaced = 0, appended = 0;
+  polishing_ = true;
+  strict_ = true;
+  for (std::size_t s = 0; s < steps; ++s) {
+    const SewStep& step = result_.steps[s];
+    if ((step.kind != SewKind::Seam && step.kind != SewKind::Branch) || step.end == step.begin)
+      continue;
+    const int k = step.slice;
+    const std::vector<Triangle> old(result_.soup.triangles.begin() + static_cast<long>(step.begin),
+                                    result_.soup.triangles.begin() + static_cast<long>(step.end));
+    const double stray = strayArea(old, k);
+    if (stray <= kStrayArea) continue;
+    const std::optional<std::vector<PointId>> loop = boundaryLoop(old);
+    if (!loop) continue;
+    // Out of the guard and the slice pair's index while the re-fill is tried.
+    const std::size_t begin = step.begin, end = step.end;
+    guard_.remove(old);
+    std::vector<std::size_t>& index = slabIndex_[k];
+    const std::vector<std::size_t> indexBefore = index;
+    std::erase_if(index, [&](std::size_t u) { return u >= begin && u < end; });
+    std::vector<Triangle> fill;
+    std::vector<std::vector<PointId>> polylines;
+    bool branched = false, better = false;
+    for (int pass = 0; pass < 2 && !better; ++pass) {
+      std::vector<PointId> hole = *loop;
+      if (pass == 1) std::reverse(hole.begin(), hole.end());
+      fill.clear();
+      polylines.clear();
+      branched = false;
+      pending_ = &fill;
+      fillBudget_ = kFillBudget;
+      const bool filled = fillHole(hole, k, fill, polylines, branched);
+      pending_ = nullptr;
+      if (!filled) continue;
+      better = 2.0 * strayArea(fill, k) < stray;
+      if (!better) guard_.remove(fill);
+    }
+    if (!better) {
+      guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
+      index = indexBefore;
+      continue;
+    }
+    std::vector<char> drop(result_.soup.size(), 0);
+    std::fill(drop.begin() + static_cast<long>(begin), drop.begin() + static_cast<long>(end), 1);
+    const SewStep original = step;
+    HalfEdgeGuard guard = guard_;  // holds the re-fill, not the old triangles dropTriangles takes
+    dropTriangles(drop);
+    guard_ = std::move(guard);
+    addStep(branched ? SewKind::Branch : SewKind::Seam, original.node, original.patches, k, fill,
+            std::move(polylines), original.widthMm);
+    ++replaced;
+    appended += fill.size();
+  }
+  polishing_ = false;
+  if (replaced == 0) return;
+  // The rest of the soup was free of crossings; only pairs with a re-filled triangle can cross.
+  if (!selfIntersectingPairs(positions_, result_.soup.triangles, result_.soup.size() - appended)
+           .empty()) {
+    result_ = saved;
+    guard_ = HalfEdgeGuard{};
+    guard_.tryAdd(result_.soup.triangles);
+    rebuildSlabIndex();
+    return;
+  }
+  result_.counts.polishedFans = replaced;
+}
+
 void Sewer::runJob(const Job& job) {
   std::vector<Triangle> tris;
   std::vector<std::vector<PointId>> polylines;
@@ -820,7 +1007,6 @@ void Sewer::runJob(const Job& job) {
     bool branched = false;
     strict_ = true;
     pending_ = &tris;
-    constexpr std::size_t kFillBudget = 2000;
     fillBudget_ = kFillBudget;
     bool filled = fillHole(job.loop, job.slice, tris, polylines, branched);
     if (!filled) {
@@ -1425,6 +1611,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
       result_ = std::move(*best_);
   }
 
+  if (clean && countBoundaryEdges(result_.soup.triangles) == 0) polishStrayFans();
   dropOpenFlatPieces();  // on the soup kept (the last or the least defective)
 
   // The soup kept may be an earlier round's, with loops that round's fallback could not close

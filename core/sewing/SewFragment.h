@@ -17,7 +17,10 @@
 /// - a whole contour facing nothing (first or last slice, a branch end): a Cap, triangulated in
 ///   its plane (EarClipping.h), at the root once the hierarchy is sewn;
 /// - a hole whose every strip folds because one chain reaches over a ledge the other slice does
-///   not cover: the ledge is capped flat, the rest strip-tiled (SewingStrategy::ledges).
+///   not cover: the ledge is capped flat, the rest strip-tiled (SewingStrategy::ledges);
+/// - once the soup is clean, a seam or branch whose fan stands over empty space or bone (a lobe
+///   of one slice past the other's contour, or a bay the other slice covers) is re-filled with the
+///   lobe or bay capped flat, when that re-fill crosses nothing (SewingCounts::polishedFans).
 /// Gaps wider than SewingOptions::maxGapMm move up to the root. Whatever stays open (a refused
 /// fill) is closed by the Fallback over its own vertices and counted. Every triangle passes the
 /// manifold guard (HalfEdgeGuard.h): a fill that would break the mesh is refused, not forced.

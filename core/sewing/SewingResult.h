@@ -70,6 +70,8 @@ struct SewingCounts {
   ///< (caps over contours nothing closed on the other side)
   std::size_t flatContours = 0;  ///< contours with no partner on either side (left out: a
                                  ///< single-slice sliver bounds no volume)
+  std::size_t polishedFans = 0;  ///< seams and branches re-filled with a lobe or bay capped
+                                 ///< because their fan stood over empty space or bone
   int strategy = 0;              ///< the SewingStrategy kept (sewingStrategy index)
   int strategiesRun = 0;         ///< strategies sewFragment ran (it stops at the first valid)
 

@@ -147,6 +147,43 @@ TEST(Sewing, StepsFollowThePostOrderAndSewBelowTheRoot) {
   EXPECT_GT(belowRoot, 0u) << "seams between sibling cones are sewn at their parent";
 }
 
+TEST(Sewing, AFanOverALobeWithNothingAboveIsReplacedByTheLobeCappedFlat) {
+  // A 30 x 30 mm block on slices 0..5; on slices 0..2 a U-shaped lobe juts out of its right side
+  // (two arms round a notch open to the right). Above slice 2 the lobe ends: the true surface is
+  // the arms' flat top. The seam from the lower arm's chain to a point of the block's edge on
+  // slice 3 is a fan, some of whose triangles span the notch, over empty space on both slices;
+  // the polish caps the arm flat on slice 2 instead.
+  const auto inside = [](int k) {
+    return [k](int i, int j) {
+      if (i < 30 && j < 30) return true;
+      if (k > 2 || i >= 45 || j < 5 || j >= 25) return false;
+      return i < 33 || j < 11 || j >= 19;  // the base of the U, then its two arms
+    };
+  };
+  std::vector<test::MmLoop> loops;
+  for (int k = 0; k <= 5; ++k)
+    for (const std::vector<Vec2>& c : test::marchingSquares(50, 32, inside(k)))
+      loops.push_back({k, c});
+  const PointCloud cloud = test::makeStackCloud(loops, {1, 1, 1.5});
+  const FragmentMesh mesh = meshFragment(cloud);
+  const MeshReport r = validate(cloud, mesh.sewing.soup);
+  EXPECT_TRUE(r.valid());
+  EXPECT_EQ(1u, r.components);
+  EXPECT_EQ(cloud.size(), r.vertices);
+  EXPECT_GE(mesh.sewing.counts.polishedFans, 1u);
+  // Flat triangles on slice 2 over the lower arm (x 33..44.5, y 4.5..10.5 mm: 69 mm^2, less the
+  // corner the ledge's chord cuts off: 51 mm^2 measured); a fan leaves none.
+  double flatArea = 0;
+  for (const Triangle& t : mesh.sewing.soup.triangles) {
+    const Vec2 &a = cloud[t[0]].grid, &b = cloud[t[1]].grid, &c = cloud[t[2]].grid;
+    const Vec2 centroid = (a + b + c) / 3.0;
+    if (cloud[t[0]].slice == 2 && cloud[t[1]].slice == 2 && cloud[t[2]].slice == 2 &&
+        centroid.x() > 33 && centroid.y() < 10.5)
+      flatArea += 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+  }
+  EXPECT_GT(flatArea, 0.5 * 69.0);
+}
+
 TEST(Sewing, RejectsBadOptionsAndNodes) {
   const test::Stack stack = test::cylinder();
   const TetraTree tree = TetraTree::build(stack.cloud);
