@@ -25,9 +25,7 @@ class UnionFind {
   std::vector<std::size_t> parent_;
 };
 
-struct EdgeCounts {
-  std::size_t boundary = 0, nonManifold = 0, inconsistent = 0;
-};
+}  // namespace
 
 EdgeCounts countEdges(const EdgeTable& table) {
   EdgeCounts c;
@@ -39,6 +37,8 @@ EdgeCounts countEdges(const EdgeTable& table) {
   }
   return c;
 }
+
+namespace {
 
 std::size_t componentsOf(std::size_t triangleCount, const EdgeTable& table) {
   const std::vector<std::size_t> label = componentLabels(triangleCount, table);

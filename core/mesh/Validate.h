@@ -18,6 +18,14 @@
 
 namespace fm {
 
+/// The edge defects of one edge table, for callers that need several of them at once.
+struct EdgeCounts {
+  std::size_t boundary = 0;      ///< edges of one triangle
+  std::size_t nonManifold = 0;   ///< edges of three or more
+  std::size_t inconsistent = 0;  ///< edges of two triangles traversing it the same way
+};
+EdgeCounts countEdges(const EdgeTable& table);
+
 /// Edges used by exactly one triangle (an open mesh has them along its holes).
 std::size_t countBoundaryEdges(std::span<const Triangle> triangles);
 

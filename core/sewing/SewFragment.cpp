@@ -1036,18 +1036,13 @@ void Sewer::runJob(const Job& job) {
 }
 
 void Sewer::runFallback() {
-  // Boundary half-edges of the soup, reversed: the loops the closing triangles must use.
-  std::unordered_set<std::uint64_t> present;
-  auto key = [](PointId a, PointId b) {
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
-  };
-  for (const Triangle& t : result_.soup.triangles)
-    for (int e = 0; e < 3; ++e) present.insert(key(t[e], t[(e + 1) % 3]));
+  // Boundary half-edges of the soup, reversed: the loops the closing triangles must use. The
+  // guard holds exactly the soup's half-edges.
   std::map<PointId, std::vector<PointId>> out;
   for (const Triangle& t : result_.soup.triangles)
     for (int e = 0; e < 3; ++e) {
       const PointId a = t[e], b = t[(e + 1) % 3];
-      if (!present.count(key(b, a))) out[b].push_back(a);
+      if (!guard_.has(b, a)) out[b].push_back(a);
     }
   std::vector<std::vector<PointId>> loops;
   for (auto& [start, targets] : out)
@@ -1666,9 +1661,13 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     const std::span<const Triangle> tris = result.soup.triangles;
     // In order: open or non-manifold (no solid at all), crossing pairs, then extra components
     // (a piece is one connected solid, so several closed surfaces split it somewhere).
+    const EdgeTable table = buildEdgeTable(tris);
+    const EdgeCounts edges = countEdges(table);
+    const std::vector<std::size_t> component = componentLabels(tris.size(), table);
     const Defects defects{
-        countBoundaryEdges(tris) + countNonManifoldEdges(tris) + countNonManifoldVertices(tris),
-        result.counts.unrepaired, tris.empty() ? 0 : countComponents(tris) - 1};
+        edges.boundary + edges.nonManifold + countNonManifoldVertices(tris),
+        result.counts.unrepaired,
+        component.empty() ? 0 : *std::max_element(component.begin(), component.end())};
     if (!best || defects < bestDefects) {
       best = std::move(result);
       bestDefects = defects;
