@@ -1606,7 +1606,6 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
       result_ = std::move(*best_);
   }
 
-  if (clean && countBoundaryEdges(result_.soup.triangles) == 0) polishStrayFans();
   dropOpenFlatPieces();  // on the soup kept (the last or the least defective)
 
   // The soup kept may be an earlier round's, with loops that round's fallback could not close
@@ -1632,6 +1631,10 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
                                        .size();
     }
   }
+
+  // Last, on the closed soup free of crossings (the guard and the slab index are in step with it).
+  if (result_.counts.unrepaired == 0 && countBoundaryEdges(result_.soup.triangles) == 0)
+    polishStrayFans();
 
   if (isMirrored(cloud_.frame))
     for (Triangle& t : result_.soup.triangles) t = flipped(t);
