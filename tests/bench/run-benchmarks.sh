@@ -22,6 +22,15 @@ for s in 1.0 0.5 0.3 0.2; do
   "$cli" phantom --kind patella --size "$n" "$n" "$m" --spacing "$s" "$s" "$s" --out "$out/patella-$s.nii.gz" >/dev/null
   bench "scaling-$s" "$out/patella-$s.nii.gz" --threads 1
 done
+# Scaling to 1 M points: in-plane spacing kept at 0.2 mm (about 316 points per slice), slices
+# thinned, so the voxel count grows with the points (the isotropic series above grows as their
+# square). The 1 M-point volume is 450 x 450 x 3164 (2.4 GiB as float; about 5 GiB peak).
+for m in 225 450 791 1582 3164; do
+  sz=$(python3 -c "print(round(45/$m, 5))")
+  "$cli" phantom --kind patella --size 450 450 "$m" --spacing 0.2 0.2 "$sz" --out "$out/thin-$m.nii" >/dev/null
+  bench "scaling-thin-$m" "$out/thin-$m.nii" --threads 1
+  rm -f "$out/thin-$m.nii"
+done
 if [ -d "$data/pelvis-fracture" ]; then
   for c in 001 002; do
     bench "pelvis-$c" "$data/pelvis-fracture/${c}_ct.nii.gz" --labels "$data/pelvis-fracture/${c}_labels.nii.gz"
