@@ -300,6 +300,8 @@ class Sewer {
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
   std::optional<SewingResult> best_;  ///< the repair's least defective soup (counts.unrepaired)
+  /// best_'s crossings and pinched vertices, then its islands left to merge.
+  std::pair<std::size_t, std::size_t> bestRank_{};
   /// Soup triangles before this index are free of crossings among themselves (the repair's
   /// last detection saw them all and took out every one involved in a crossing).
   std::size_t freshFrom_ = 0;
@@ -914,6 +916,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   }
   // The kept bridge is re-run the way it was tried (nested saddles first come).
   const bool filled = best && tryBridge(*best);
+  if (!filled) undo();  // a replay cut short (the fill budget) leaves nothing behind
   comparingBridges_ = false;
   return filled;
 }
@@ -946,12 +949,16 @@ void Sewer::polishStrayFans() {
     if (stray <= kStrayArea) continue;
     const std::optional<std::vector<PointId>> loop = boundaryLoop(old);
     if (!loop) continue;
-    // Out of the guard and the slice pair's index while the re-fill is tried.
+    // Out of the guard and of every slice pair's index they are in (a ledge cap of the step
+    // is in a neighbouring pair too) while the re-fill is tried.
     const std::size_t begin = step.begin, end = step.end;
     guard_.remove(old);
-    std::vector<std::size_t>& index = slabIndex_[k];
-    const std::vector<std::size_t> indexBefore = index;
-    std::erase_if(index, [&](std::size_t u) { return u >= begin && u < end; });
+    std::map<int, std::vector<std::size_t>> indexBefore;
+    for (const int pair : {k - 1, k, k + 1})
+      if (auto it = slabIndex_.find(pair); it != slabIndex_.end()) {
+        indexBefore[pair] = it->second;
+        std::erase_if(it->second, [&](std::size_t u) { return u >= begin && u < end; });
+      }
     std::vector<Triangle> fill;
     std::vector<std::vector<PointId>> polylines;
     bool branched = false, better = false;
@@ -971,7 +978,7 @@ void Sewer::polishStrayFans() {
     }
     if (!better) {
       guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
-      index = indexBefore;
+      for (auto& [pair, index] : indexBefore) slabIndex_[pair] = std::move(index);
       continue;
     }
     std::vector<char> drop(result_.soup.size(), 0);
@@ -1404,11 +1411,14 @@ bool Sewer::repairRound(int round) {
   defects += pinched.size();
   // The islands' overlap merges only on an otherwise clean soup: amid other repairs an island
   // may be a passing state, and its merge would take out strips the repair needs.
-  defects += mergeIslands(slices, drop, defects == 0);
-  if (defects == 0) return true;
-  if (!best_ || defects < best_->counts.unrepaired) {
-    best_ = result_;  // the least defective soup so far, kept should later rounds do worse
+  const std::size_t merges = mergeIslands(slices, drop, defects == 0);
+  if (defects + merges == 0) return true;
+  // The least defective soup so far, kept should later rounds do worse: crossings and pinched
+  // vertices first (an island is a valid surface, a crossing is not), then islands to merge.
+  if (const std::pair<std::size_t, std::size_t> rank{defects, merges}; !best_ || rank < bestRank_) {
+    best_ = result_;
     best_->counts.unrepaired = defects;
+    bestRank_ = rank;
   }
   ++result_.counts.repairRounds;
   {
@@ -1585,12 +1595,13 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
     for (const Job& cap : caps) runJob(cap);
   if (options_.fallback) runFallback();
   bool clean = options_.repairRounds == 0;
-  std::size_t stalled = 0, bestSeen = std::numeric_limits<std::size_t>::max();
+  std::size_t stalled = 0;
+  std::pair<std::size_t, std::size_t> bestSeen{std::numeric_limits<std::size_t>::max(), 0};
   for (int round = 0; round < options_.repairRounds && !clean && stalled < 2; ++round) {
     clean = repairRound(round);
     // Two rounds without a new best: the remaining defects are not the kind more room fixes.
-    if (best_ && best_->counts.unrepaired < bestSeen) {
-      bestSeen = best_->counts.unrepaired;
+    if (best_ && bestRank_ < bestSeen) {
+      bestSeen = bestRank_;
       stalled = 0;
     } else {
       ++stalled;
@@ -1618,7 +1629,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
     guard_ = HalfEdgeGuard{};
     if (guard_.tryAdd(result_.soup.triangles)) {
       rebuildSlabIndex();
-      const std::size_t from = result_.soup.size();
+      const std::size_t firstStep = result_.steps.size();
       runFallback();
       if (dropTJunctions()) {
         guard_ = HalfEdgeGuard{};
@@ -1626,9 +1637,12 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
         rebuildSlabIndex();
         runFallback();
       }
-      result_.counts.unrepaired += selfIntersectingPairs(positions_, result_.soup.triangles,
-                                                         std::min(from, result_.soup.size()))
-                                       .size();
+      // The new steps' triangles: the drop above compacts the soup, so they start where the
+      // first new step now begins.
+      const std::size_t from =
+          firstStep < result_.steps.size() ? result_.steps[firstStep].begin : result_.soup.size();
+      result_.counts.unrepaired +=
+          selfIntersectingPairs(positions_, result_.soup.triangles, from).size();
     }
   }
 
