@@ -163,15 +163,18 @@ bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
   return false;
 }
 
-/// The boundary of @p tris as one loop, in the order of its half-edges; nullopt unless the
-/// boundary is one simple loop (the triangles form a disk).
+/// The boundary of @p tris as one loop, in the order of its half-edges (the order a re-fill of
+/// the region must keep); nullopt unless the boundary is one simple loop (the triangles form a
+/// disk).
 std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris) {
-  std::set<std::pair<PointId, PointId>> half;
-  for (const Triangle& t : tris)
-    for (int e = 0; e < 3; ++e) half.insert({t[e], t[(e + 1) % 3]});
+  const EdgeTable table = buildEdgeTable(tris);
   std::unordered_map<PointId, PointId> next;
-  for (const auto& [a, b] : half)
-    if (!half.count({b, a}) && !next.emplace(a, b).second) return std::nullopt;
+  for (std::size_t g = 0; g < table.edgeCount(); ++g)
+    if (const auto uses = table.edge(g); uses.size() == 1) {
+      const auto [from, to] =
+          uses[0].forward ? std::pair{uses[0].lo, uses[0].hi} : std::pair{uses[0].hi, uses[0].lo};
+      if (!next.emplace(from, to).second) return std::nullopt;
+    }
   if (next.empty()) return std::nullopt;
   std::vector<PointId> loop{next.begin()->first};
   for (;;) {
@@ -935,7 +938,10 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
 void Sewer::polishStrayFans() {
   const SewingResult saved = result_;
   const std::size_t steps = result_.steps.size();
-  std::size_t replaced = 0, appended = 0;
+  // The steps replaced: their triangles leave the guard and the index at once, the soup at the
+  // end (one compaction; until then every step's range stays valid).
+  std::vector<char> drop(result_.soup.size(), 0);
+  std::size_t replaced = 0;
   polishing_ = true;
   strict_ = true;
   for (std::size_t s = 0; s < steps; ++s) {
@@ -943,15 +949,17 @@ void Sewer::polishStrayFans() {
     if ((step.kind != SewKind::Seam && step.kind != SewKind::Branch) || step.end == step.begin)
       continue;
     const int k = step.slice;
-    const std::vector<Triangle> old(result_.soup.triangles.begin() + static_cast<long>(step.begin),
-                                    result_.soup.triangles.begin() + static_cast<long>(step.end));
+    const std::size_t begin = step.begin, end = step.end;
+    const std::vector<Triangle> old(result_.soup.triangles.begin() + static_cast<long>(begin),
+                                    result_.soup.triangles.begin() + static_cast<long>(end));
     const double stray = strayArea(old, k);
     if (stray <= kStrayArea) continue;
+    // The re-fill keeps the boundary's orientation (the reverse is refused by the guard: the
+    // neighbours hold those half-edges).
     const std::optional<std::vector<PointId>> loop = boundaryLoop(old);
     if (!loop) continue;
     // Out of the guard and of every slice pair's index they are in (a ledge cap of the step
     // is in a neighbouring pair too) while the re-fill is tried.
-    const std::size_t begin = step.begin, end = step.end;
     guard_.remove(old);
     std::map<int, std::vector<std::size_t>> indexBefore;
     for (const int pair : {k - 1, k, k + 1})
@@ -961,39 +969,30 @@ void Sewer::polishStrayFans() {
       }
     std::vector<Triangle> fill;
     std::vector<std::vector<PointId>> polylines;
-    bool branched = false, better = false;
-    for (int pass = 0; pass < 2 && !better; ++pass) {
-      std::vector<PointId> hole = *loop;
-      if (pass == 1) std::reverse(hole.begin(), hole.end());
-      fill.clear();
-      polylines.clear();
-      branched = false;
-      pending_ = &fill;
-      fillBudget_ = kFillBudget;
-      const bool filled = fillHole(hole, k, fill, polylines, branched);
-      pending_ = nullptr;
-      if (!filled) continue;
-      better = 2.0 * strayArea(fill, k) < stray;
-      if (!better) guard_.remove(fill);
-    }
-    if (!better) {
+    bool branched = false;
+    pending_ = &fill;
+    fillBudget_ = kFillBudget;
+    const bool filled = fillHole(*loop, k, fill, polylines, branched);
+    pending_ = nullptr;
+    if (!filled || 2.0 * strayArea(fill, k) >= stray) {
+      if (filled) guard_.remove(fill);
       guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
       for (auto& [pair, index] : indexBefore) slabIndex_[pair] = std::move(index);
       continue;
     }
-    std::vector<char> drop(result_.soup.size(), 0);
     std::fill(drop.begin() + static_cast<long>(begin), drop.begin() + static_cast<long>(end), 1);
     const SewStep original = step;
-    HalfEdgeGuard guard = guard_;  // holds the re-fill, not the old triangles dropTriangles takes
-    dropTriangles(drop);
-    guard_ = std::move(guard);
     addStep(branched ? SewKind::Branch : SewKind::Seam, original.node, original.patches, k, fill,
             std::move(polylines), original.widthMm);
     ++replaced;
-    appended += fill.size();
   }
   polishing_ = false;
   if (replaced == 0) return;
+  const std::size_t appended = result_.soup.size() - drop.size();
+  drop.resize(result_.soup.size(), 0);
+  HalfEdgeGuard guard = guard_;  // holds the re-fills, not the old triangles dropTriangles takes
+  dropTriangles(drop);
+  guard_ = std::move(guard);
   // The rest of the soup was free of crossings; only pairs with a re-filled triangle can cross.
   if (!selfIntersectingPairs(positions_, result_.soup.triangles, result_.soup.size() - appended)
            .empty()) {
