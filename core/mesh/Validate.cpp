@@ -6,8 +6,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <bit>
 #include <numeric>
 #include <tuple>
+#include <utility>
 
 namespace fm {
 namespace {
@@ -45,12 +47,29 @@ std::size_t componentsOf(std::size_t triangleCount, const EdgeTable& table) {
   return label.empty() ? 0 : *std::max_element(label.begin(), label.end()) + 1;
 }
 
-std::size_t usedVertexCount(std::span<const Triangle> triangles) {
+// The ids the triangles use, ascending, each once. Dense ids (the usual case: a fragment's
+// points) are marked in one pass; sparse ones are sorted.
+std::vector<PointId> usedIds(std::span<const Triangle> triangles) {
+  PointId maxId = 0;
+  for (const Triangle& t : triangles) maxId = std::max({maxId, t[0], t[1], t[2]});
   std::vector<PointId> ids;
+  if (maxId <= 3 * triangles.size() + 64) {
+    std::vector<char> used(triangles.empty() ? 0 : std::size_t{maxId} + 1, 0);
+    for (const Triangle& t : triangles)
+      for (PointId v : t) used[v] = 1;
+    for (std::size_t v = 0; v < used.size(); ++v)
+      if (used[v]) ids.push_back(static_cast<PointId>(v));
+    return ids;
+  }
   ids.reserve(triangles.size() * 3);
   for (const Triangle& t : triangles) ids.insert(ids.end(), t.begin(), t.end());
   std::sort(ids.begin(), ids.end());
-  return static_cast<std::size_t>(std::unique(ids.begin(), ids.end()) - ids.begin());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+std::size_t usedVertexCount(std::span<const Triangle> triangles) {
+  return usedIds(triangles).size();
 }
 
 long eulerOf(std::span<const Triangle> triangles, const EdgeTable& table) {
@@ -264,19 +283,30 @@ std::size_t countVerticesOffContours(const PointCloud& cloud, const TriMesh& mes
 
 std::size_t countCoincidentVertices(std::span<const Vec3> positions,
                                     std::span<const Triangle> triangles) {
-  std::vector<PointId> ids;
-  ids.reserve(triangles.size() * 3);
-  for (const Triangle& t : triangles) ids.insert(ids.end(), t.begin(), t.end());
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  const auto byPosition = [&](PointId a, PointId b) {
-    const Vec3 &p = positions[a], &q = positions[b];
+  const std::vector<PointId> ids = usedIds(triangles);
+  // Sorted by a hash of the exact coordinates (integer keys sort fast; equal positions have
+  // equal keys), then each run of equal keys is sorted by position to count the repeats.
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x + 0.0); };  // -0 is 0
+  std::vector<std::pair<std::uint64_t, PointId>> keyed(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const Vec3& p = positions[ids[i]];
+    std::uint64_t h = bits(p.x()) * 0x9e3779b97f4a7c15ULL;
+    h = (h ^ (h >> 29) ^ bits(p.y())) * 0xbf58476d1ce4e5b9ULL;
+    h = (h ^ (h >> 31) ^ bits(p.z())) * 0x94d049bb133111ebULL;
+    keyed[i] = {h ^ (h >> 32), ids[i]};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  const auto byPosition = [&](const auto& a, const auto& b) {
+    const Vec3 &p = positions[a.second], &q = positions[b.second];
     return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
   };
-  std::sort(ids.begin(), ids.end(), byPosition);
   std::size_t count = 0;
-  for (std::size_t i = 1; i < ids.size(); ++i) {
-    count += positions[ids[i]] == positions[ids[i - 1]];
+  for (std::size_t i = 0, j = 0; i < keyed.size(); i = j) {
+    for (j = i + 1; j < keyed.size() && keyed[j].first == keyed[i].first;) ++j;
+    if (j - i < 2) continue;
+    std::sort(keyed.begin() + i, keyed.begin() + j, byPosition);
+    for (std::size_t k = i + 1; k < j; ++k)
+      count += positions[keyed[k].second] == positions[keyed[k - 1].second];
   }
   return count;
 }
