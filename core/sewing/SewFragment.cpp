@@ -14,10 +14,12 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <set>
@@ -196,6 +198,88 @@ constexpr std::size_t kFillBudget = 2000;
 /// surface, not a corner's sliver.
 constexpr double kStrayArea = 16.0;
 
+// Boxed triangles bucketed on a grid over their xy extent, for the many small queries of one
+// strip tiling: the optimal tiling asks about 2 n m candidates, each against the slab's
+// triangles near the hole, and a ring of two whole contours has hundreds on each side. A short
+// list is scanned whole.
+class BoxGrid {
+ public:
+  using Item = std::pair<Eigen::AlignedBox3d, Triangle>;
+  BoxGrid(std::vector<Item> items, const Eigen::AlignedBox3d& reach) : items_(std::move(items)) {
+    if (items_.size() < kScanBelow || reach.isEmpty()) return;
+    origin_ = reach.min().head<2>();
+    const Eigen::Vector2d extent = (reach.max() - reach.min()).head<2>();
+    // About one item per cell on a square-ish grid.
+    const double side = std::max(std::sqrt(extent.x() * extent.y() / double(items_.size())),
+                                 std::max(extent.x(), extent.y()) / 1024.0);
+    if (!(side > 0)) return;
+    cell_ = side;
+    nx_ = static_cast<int>(extent.x() / side) + 1;
+    ny_ = static_cast<int>(extent.y() / side) + 1;
+    start_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1, 0);
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<std::uint32_t> fill;
+      if (pass == 1) {
+        for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+        members_.resize(start_.back());
+        fill.assign(start_.begin(), start_.end() - 1);
+      }
+      for (std::uint32_t i = 0; i < items_.size(); ++i) {
+        const auto [x0, y0, x1, y1] = cells(items_[i].first);
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x) {
+            const std::size_t c = static_cast<std::size_t>(y) * nx_ + static_cast<std::size_t>(x);
+            if (pass == 0)
+              ++start_[c + 1];
+            else
+              members_[fill[c]++] = i;
+          }
+      }
+    }
+    seen_.assign(items_.size(), 0);
+  }
+
+  /// Calls @p visit(triangle) once for each item whose box meets @p box, until it returns false.
+  template <typename Visit>
+  void forEachNear(const Eigen::AlignedBox3d& box, Visit&& visit) const {
+    if (start_.empty()) {
+      for (const auto& [b, u] : items_)
+        if (box.intersects(b) && !visit(u)) return;
+      return;
+    }
+    ++stamp_;
+    const auto [x0, y0, x1, y1] = cells(box);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const std::size_t c = static_cast<std::size_t>(y) * nx_ + static_cast<std::size_t>(x);
+        for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
+          const std::uint32_t i = members_[k];
+          if (seen_[i] == stamp_) continue;
+          seen_[i] = stamp_;
+          if (box.intersects(items_[i].first) && !visit(items_[i].second)) return;
+        }
+      }
+  }
+
+ private:
+  static constexpr std::size_t kScanBelow = 48;
+  std::array<int, 4> cells(const Eigen::AlignedBox3d& b) const {
+    auto at = [&](double v, double o, int n) {
+      return std::clamp(static_cast<int>(std::floor((v - o) / cell_)), 0, n - 1);
+    };
+    return {at(b.min().x(), origin_.x(), nx_), at(b.min().y(), origin_.y(), ny_),
+            at(b.max().x(), origin_.x(), nx_), at(b.max().y(), origin_.y(), ny_)};
+  }
+
+  std::vector<Item> items_;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  double cell_ = 1;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::uint32_t> start_, members_;
+  mutable std::vector<std::uint32_t> seen_;
+  mutable std::uint32_t stamp_ = 0;
+};
+
 class Sewer {
  public:
   Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options,
@@ -269,6 +353,9 @@ class Sewer {
   /// True when a triangle of @p tris crosses a triangle already in slice pair (k, k + 1) or in
   /// the caps on its two slices (the only triangles a slice-pair fill can meet).
   bool crossesSlab(const std::vector<Triangle>& tris, int k) const;
+  std::vector<std::pair<Eigen::AlignedBox3d, std::size_t>> nearInSlab(
+      const std::vector<Triangle>& tris, int k) const;
+  Eigen::AlignedBox3d boxOf(const Triangle& t) const;
   /// How many pairs of a triangle of @p tris and one already in slice pair (k, k + 1), or two of
   /// @p tris, intersect.
   std::size_t countCrossings(const std::vector<Triangle>& tris, int k) const;
@@ -308,48 +395,67 @@ class Sewer {
   /// Soup triangles before this index are free of crossings among themselves (the repair's
   /// last detection saw them all and took out every one involved in a crossing).
   std::size_t freshFrom_ = 0;
+  /// Crossings of a candidate triangle with the soup, counted once per top-level fill (the soup
+  /// does not change during one; fillHole clears this on entry at depth 0).
+  struct TriangleHash {
+    std::size_t operator()(const Triangle& t) const {
+      std::uint64_t h = t[0];
+      h = h * 0x9e3779b97f4a7c15ULL ^ t[1];
+      h = h * 0x9e3779b97f4a7c15ULL ^ t[2];
+      return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+  };
+  mutable std::unordered_map<Triangle, std::uint32_t, TriangleHash> soupCrossings_;
 };
 
-bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
+// The slab's triangles that may meet @p tris: those whose box meets the box of all of them, a
+// scan of the slab's list per fill instead of one per new triangle (a slice pair holds a few
+// triangles per contour point, so the per-triangle scan grew as points per slice squared).
+std::vector<std::pair<Eigen::AlignedBox3d, std::size_t>> Sewer::nearInSlab(
+    const std::vector<Triangle>& tris, int k) const {
+  std::vector<std::pair<Eigen::AlignedBox3d, std::size_t>> near;
   auto it = slabIndex_.find(k);
-  auto box = [&](const Triangle& t) {
-    Eigen::AlignedBox3d b;
-    for (PointId v : t) b.extend(positions_[v]);
-    return b;
-  };
+  if (it == slabIndex_.end() || tris.empty()) return near;
+  Eigen::AlignedBox3d reach;
+  for (const Triangle& t : tris)
+    for (PointId v : t) reach.extend(positions_[v]);
+  for (std::size_t u : it->second) {
+    const Eigen::AlignedBox3d b = boxOf(result_.soup.triangles[u]);
+    if (b.intersects(reach)) near.emplace_back(b, u);
+  }
+  return near;
+}
+
+Eigen::AlignedBox3d Sewer::boxOf(const Triangle& t) const {
+  Eigen::AlignedBox3d b;
+  for (PointId v : t) b.extend(positions_[v]);
+  return b;
+}
+
+bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
+  const auto near = nearInSlab(tris, k);
   for (std::size_t a = 0; a < tris.size(); ++a) {
-    const Eigen::AlignedBox3d ba = box(tris[a]);
-    if (it != slabIndex_.end())
-      for (std::size_t u : it->second) {
-        const Triangle& tu = result_.soup.triangles[u];
-        if (ba.intersects(box(tu)) && crosses(tris[a], tu)) return true;
-      }
+    const Eigen::AlignedBox3d ba = boxOf(tris[a]);
+    for (const auto& [bu, u] : near)
+      if (ba.intersects(bu) && crosses(tris[a], result_.soup.triangles[u])) return true;
     for (std::size_t b = a + 1; b < tris.size(); ++b)
-      if (ba.intersects(box(tris[b])) && crosses(tris[a], tris[b])) return true;
+      if (ba.intersects(boxOf(tris[b])) && crosses(tris[a], tris[b])) return true;
     if (pending_)
       for (const Triangle& tp : *pending_)
-        if (ba.intersects(box(tp)) && crosses(tris[a], tp)) return true;
+        if (ba.intersects(boxOf(tp)) && crosses(tris[a], tp)) return true;
   }
   return false;
 }
 
 std::size_t Sewer::countCrossings(const std::vector<Triangle>& tris, int k) const {
-  auto it = slabIndex_.find(k);
-  auto box = [&](const Triangle& t) {
-    Eigen::AlignedBox3d b;
-    for (PointId v : t) b.extend(positions_[v]);
-    return b;
-  };
+  const auto near = nearInSlab(tris, k);
   std::size_t n = 0;
   for (std::size_t a = 0; a < tris.size(); ++a) {
-    const Eigen::AlignedBox3d ba = box(tris[a]);
-    if (it != slabIndex_.end())
-      for (std::size_t u : it->second) {
-        const Triangle& tu = result_.soup.triangles[u];
-        if (ba.intersects(box(tu)) && crosses(tris[a], tu)) ++n;
-      }
+    const Eigen::AlignedBox3d ba = boxOf(tris[a]);
+    for (const auto& [bu, u] : near)
+      if (ba.intersects(bu) && crosses(tris[a], result_.soup.triangles[u])) ++n;
     for (std::size_t b = a + 1; b < tris.size(); ++b)
-      if (ba.intersects(box(tris[b])) && crosses(tris[a], tris[b])) ++n;
+      if (ba.intersects(boxOf(tris[b])) && crosses(tris[a], tris[b])) ++n;
   }
   return n;
 }
@@ -411,57 +517,53 @@ void Sewer::prunePatches() {
     std::size_t patch, index;
   };
   std::vector<Ref> refs;
+  std::vector<Triangle> all;
   for (std::size_t p = 0; p < patchTriangles_.size(); ++p)
-    for (std::size_t i = 0; i < patchTriangles_[p].size(); ++i) refs.push_back({p, i});
-  auto tri = [&](std::size_t r) -> const Triangle& {
-    return patchTriangles_[refs[r].patch][refs[r].index];
-  };
+    for (std::size_t i = 0; i < patchTriangles_[p].size(); ++i) {
+      refs.push_back({p, i});
+      all.push_back(patchTriangles_[p][i]);
+    }
   std::vector<char> bad(refs.size(), 0);
 
-  auto key = [](PointId a, PointId b) {
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
-  };
-  // Sorted (key, triangle) lists rather than maps of vectors: one allocation each, and the runs
-  // of equal keys are the triangles sharing a half-edge, an edge or all three corners.
-  std::vector<std::pair<std::uint64_t, std::size_t>> byHalfEdge, byEdge;
-  std::vector<std::pair<Triangle, std::size_t>> byVertices;
-  byHalfEdge.reserve(3 * refs.size());
-  byEdge.reserve(3 * refs.size());
-  byVertices.reserve(refs.size());
-  for (std::size_t r = 0; r < refs.size(); ++r) {
-    const Triangle& t = tri(r);
-    for (int e = 0; e < 3; ++e) {
-      const PointId a = t[e], b = t[(e + 1) % 3];
-      byHalfEdge.emplace_back(key(a, b), r);
-      byEdge.emplace_back(key(std::min(a, b), std::max(a, b)), r);
-    }
-    Triangle s = t;
-    std::sort(s.begin(), s.end());
-    byVertices.emplace_back(s, r);
+  // One edge table over every patch triangle (a linear counting sort): a half-edge used twice
+  // is two uses of one edge in the same direction; two triangles over the same three corners
+  // share every edge, so they meet in one edge's uses too. A corner repeated is no triangle.
+  const EdgeTable table = buildEdgeTable(all);
+  for (std::size_t r = 0; r < all.size(); ++r)
+    if (all[r][0] == all[r][1] || all[r][1] == all[r][2] || all[r][0] == all[r][2]) bad[r] = 1;
+  for (std::size_t g = 0; g < table.edgeCount(); ++g) {
+    const std::span<const EdgeUse> uses = table.edge(g);
+    if (uses.size() < 2) continue;
+    const auto forward =
+        std::count_if(uses.begin(), uses.end(), [](const EdgeUse& u) { return u.forward; });
+    for (const EdgeUse& u : uses)
+      if ((u.forward ? forward : static_cast<std::ptrdiff_t>(uses.size()) - forward) > 1)
+        bad[u.triangle] = 1;
+    for (std::size_t i = 0; i < uses.size(); ++i)
+      for (std::size_t j = i + 1; j < uses.size(); ++j) {
+        Triangle x = all[uses[i].triangle], y = all[uses[j].triangle];
+        std::sort(x.begin(), x.end());
+        std::sort(y.begin(), y.end());
+        if (x == y) bad[uses[i].triangle] = bad[uses[j].triangle] = 1;
+      }
   }
-  std::sort(byHalfEdge.begin(), byHalfEdge.end());
-  std::sort(byEdge.begin(), byEdge.end());
-  std::sort(byVertices.begin(), byVertices.end());
-  auto markShared = [&](const auto& sorted) {
-    for (std::size_t i = 0, j = 0; i < sorted.size(); i = j) {
-      for (j = i + 1; j < sorted.size() && sorted[j].first == sorted[i].first;) ++j;
-      if (j - i > 1)
-        for (std::size_t m = i; m < j; ++m) bad[sorted[m].second] = 1;
-    }
-  };
-  markShared(byHalfEdge);
-  markShared(byVertices);
 
   // Crossing pairs per slice pair: a sweep over the triangles' boxes along x.
-  std::map<int, std::vector<std::size_t>> perSlab;
-  for (std::size_t r = 0; r < refs.size(); ++r) {
-    const Triangle& t = tri(r);
-    perSlab[sliceRange(cloud_, t).first].push_back(r);
+  std::vector<int> firstSlice(all.size());
+  int minSlice = std::numeric_limits<int>::max(), maxSlice = std::numeric_limits<int>::min();
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    firstSlice[r] = sliceRange(cloud_, all[r]).first;
+    minSlice = std::min(minSlice, firstSlice[r]);
+    maxSlice = std::max(maxSlice, firstSlice[r]);
   }
-  std::vector<Eigen::AlignedBox3d> boxes(refs.size());
-  for (std::size_t r = 0; r < refs.size(); ++r)
-    for (PointId v : tri(r)) boxes[r].extend(positions_[v]);
-  for (auto& [k, members] : perSlab) {
+  std::vector<std::vector<std::size_t>> perSlab(
+      all.empty() ? 0 : static_cast<std::size_t>(maxSlice - minSlice) + 1);
+  for (std::size_t r = 0; r < all.size(); ++r)
+    perSlab[static_cast<std::size_t>(firstSlice[r] - minSlice)].push_back(r);
+  std::vector<Eigen::AlignedBox3d> boxes(all.size());
+  for (std::size_t r = 0; r < all.size(); ++r)
+    for (PointId v : all[r]) boxes[r].extend(positions_[v]);
+  for (std::vector<std::size_t>& members : perSlab) {
     std::sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
       return boxes[a].min().x() < boxes[b].min().x();
     });
@@ -470,7 +572,7 @@ void Sewer::prunePatches() {
         const std::size_t ra = members[a], rb = members[b];
         if (boxes[rb].min().x() > boxes[ra].max().x()) break;
         if (!boxes[ra].intersects(boxes[rb])) continue;
-        if (crosses(tri(ra), tri(rb))) bad[ra] = bad[rb] = 1;
+        if (crosses(all[ra], all[rb])) bad[ra] = bad[rb] = 1;
       }
   }
 
@@ -479,17 +581,12 @@ void Sewer::prunePatches() {
   constexpr int kRings = 2;
   for (int ring = 0; ring < kRings; ++ring) {
     std::vector<char> grown = bad;
-    for (std::size_t r = 0; r < refs.size(); ++r) {
-      if (!bad[r]) continue;
-      const Triangle& t = tri(r);
-      for (int e = 0; e < 3; ++e) {
-        const PointId a = t[e], b = t[(e + 1) % 3];
-        const std::uint64_t k = key(std::min(a, b), std::max(a, b));
-        for (auto it =
-                 std::lower_bound(byEdge.begin(), byEdge.end(), std::make_pair(k, std::size_t{0}));
-             it != byEdge.end() && it->first == k; ++it)
-          if (refs[it->second].patch == refs[r].patch) grown[it->second] = 1;
-      }
+    for (std::size_t g = 0; g < table.edgeCount(); ++g) {
+      const std::span<const EdgeUse> uses = table.edge(g);
+      for (const EdgeUse& u : uses)
+        if (bad[u.triangle])
+          for (const EdgeUse& w : uses)
+            if (refs[w.triangle].patch == refs[u.triangle].patch) grown[w.triangle] = 1;
     }
     bad = std::move(grown);
   }
@@ -499,7 +596,7 @@ void Sewer::prunePatches() {
     if (bad[r])
       ++result_.counts.prunedPatchTriangles;
     else
-      kept[refs[r].patch].push_back(tri(r));
+      kept[refs[r].patch].push_back(all[r]);
   }
   patchTriangles_ = std::move(kept);
 }
@@ -516,7 +613,7 @@ std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const Po
     return b;
   };
   // Every candidate lies in the chains' box: only the slab's triangles meeting it can matter.
-  std::vector<std::pair<Eigen::AlignedBox3d, Triangle>> near;
+  std::vector<std::pair<Eigen::AlignedBox3d, Triangle>> near, nearPending;
   if (auto it = slabIndex_.find(k); it != slabIndex_.end())
     for (std::size_t u : it->second) {
       const Triangle& tu = result_.soup.triangles[u];
@@ -524,28 +621,50 @@ std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const Po
     }
   if (pending_)  // the strips this fill made already (the other side of a saddle's bridge)
     for (const Triangle& tp : *pending_)
-      if (const Eigen::AlignedBox3d b = box(tp); b.intersects(reach)) near.emplace_back(b, tp);
+      if (const Eigen::AlignedBox3d b = box(tp); b.intersects(reach))
+        nearPending.emplace_back(b, tp);
   // The tiling evaluates about 2 n m candidate triangles, each against every nearby slab
   // triangle with exact predicates. Past this many tests (a wide hole in a crowded slice pair)
   // the tiling goes by area alone and is checked for crossings once, afterwards (fillHole).
   constexpr double kMaxCrossingTests = 2e7;
   if (2.0 * static_cast<double>(lower.size()) * static_cast<double>(upper.size()) *
-          static_cast<double>(near.size()) >
+          static_cast<double>(near.size() + nearPending.size()) >
       kMaxCrossingTests)
     return nullptr;
   // Far above any strip's area (mm^2): one crossing fewer always wins.
   constexpr double kCrossingCost = 1e9;
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  return [this, near = std::move(near), box, forbid](const Triangle& t) {
-    const Eigen::AlignedBox3d bt = box(t);
-    double cost = 0.0;
-    for (const auto& [b, u] : near)
-      if (bt.intersects(b) && crosses(t, u)) {
-        if (forbid) return kInf;
-        cost += kCrossingCost;
-      }
-    return cost;
-  };
+  auto grid = std::make_shared<const BoxGrid>(std::move(near), reach);
+  // Only the sub-holes of a saddle (depth 2 on) meet the same candidates again, once per
+  // bridge tried; a plain strip or ring asks about each candidate once, and would only pay for
+  // the table.
+  const bool remember = fillDepth_ >= 2;
+  return
+      [this, grid, nearPending = std::move(nearPending), box, forbid, remember](const Triangle& t) {
+        const Eigen::AlignedBox3d bt = box(t);
+        // The soup does not change within one fill (its sub-holes, a saddle's bridge trials), and
+        // any soup triangle whose box meets the candidate's is in every such near list (the
+        // candidate lies in each reach): a candidate's crossings with the soup are counted once
+        // per fill. A count cut short (forbid) is not kept.
+        std::uint32_t crossings = 0;
+        const auto it = remember ? soupCrossings_.find(t) : soupCrossings_.end();
+        if (it != soupCrossings_.end()) {
+          crossings = it->second;
+        } else {
+          grid->forEachNear(bt, [&](const Triangle& u) {
+            if (crosses(t, u)) ++crossings;
+            return !(forbid && crossings > 0);
+          });
+          if (remember && (!forbid || crossings == 0)) soupCrossings_.emplace(t, crossings);
+        }
+        if (forbid && crossings > 0) return kInf;
+        for (const auto& [b, u] : nearPending)
+          if (bt.intersects(b) && crosses(t, u)) {
+            if (forbid) return kInf;
+            ++crossings;
+          }
+        return kCrossingCost * crossings;
+      };
 }
 
 void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
@@ -782,6 +901,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
                      std::vector<std::vector<PointId>>& polylines, bool& branched) {
   if (fillBudget_ == 0) return false;
   --fillBudget_;
+  if (fillDepth_ == 0) soupCrossings_.clear();
   struct Depth {
     int& depth;
     explicit Depth(int& d) : depth(++d) {}
