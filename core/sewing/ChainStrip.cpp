@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 
@@ -38,16 +39,13 @@ std::vector<Triangle> greedy(const PointCloud& cloud, std::span<const PointId> l
   return out;
 }
 
-}  // namespace
-
-std::optional<std::vector<Triangle>> tileChains(
+// The optimal tiling under area plus @p extraCost (null: area only), by dynamic programming
+// over the (lower, upper) rung grid.
+std::optional<std::vector<Triangle>> leastCostTiling(
     const PointCloud& cloud, std::span<const PointId> lower, std::span<const PointId> upper,
-    const std::function<bool(PointId, PointId)>& edgeExists, std::size_t maxOptimalCells,
+    const std::function<bool(PointId, PointId)>& edgeExists,
     const std::function<double(const Triangle&)>& extraCost) {
   const std::size_t n = lower.size() - 1, m = upper.size() - 1;
-  if (lower.empty() || upper.empty() || n + m == 0) return std::nullopt;
-  if ((n + 1) * (m + 1) > maxOptimalCells) return greedy(cloud, lower, upper);
-
   // cost[i][j]: least area tiling from (0, 0) to rung (i, j); from[i][j]: 1 came by advancing
   // the lower chain, 2 the upper one.
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -93,6 +91,31 @@ std::optional<std::vector<Triangle>> tileChains(
     }
   }
   return std::vector<Triangle>(out.rbegin(), out.rend());
+}
+
+}  // namespace
+
+std::optional<std::vector<Triangle>> tileChains(
+    const PointCloud& cloud, std::span<const PointId> lower, std::span<const PointId> upper,
+    const std::function<bool(PointId, PointId)>& edgeExists, std::size_t maxOptimalCells,
+    const std::function<double(const Triangle&)>& extraCost) {
+  const std::size_t n = lower.size() - 1, m = upper.size() - 1;
+  if (lower.empty() || upper.empty() || n + m == 0) return std::nullopt;
+  if ((n + 1) * (m + 1) > maxOptimalCells) return greedy(cloud, lower, upper);
+  // The least-area tiling first, with the extra cost asked only of its own n + m triangles:
+  // when all are free it is the least-cost tiling too, exactly as the full search would find
+  // it. (Extra costs are >= 0, so every cell's cost is at least its area-only cost, by
+  // monotone rounding; along the area-only path the costs are equal and every comparison
+  // there resolves as before, ties included, since the lower-chain predecessor is met first
+  // in both.) The full search asks about all 2 n m candidates, each a crossing test against
+  // the slab; most holes need none of them.
+  std::optional<std::vector<Triangle>> tiles =
+      leastCostTiling(cloud, lower, upper, edgeExists, nullptr);
+  if (!tiles || !extraCost) return tiles;  // blocked for area alone is blocked for any cost
+  if (std::all_of(tiles->begin(), tiles->end(),
+                  [&](const Triangle& t) { return extraCost(t) == 0.0; }))
+    return tiles;
+  return leastCostTiling(cloud, lower, upper, edgeExists, extraCost);
 }
 
 }  // namespace fm

@@ -24,11 +24,12 @@ namespace fm {
 /// @param[in] edgeExists   an interior rung (L_i, U_j) that this returns true for is avoided (it
 ///                         would give an existing edge a third use); null: nothing is avoided
 /// @param[in] maxOptimalCells  above lower.size() * upper.size() cells the greedy rule is used
-/// @param[in] extraCost    added to a triangle's area in the optimal tiling; +infinity: the
-///                         triangle is never used. The slab's crossing test goes here, so that
-///                         a fill goes round its neighbours instead of through them (or, where
-///                         it cannot, crosses as few as it can). Null: area only. Ignored by the
-///                         greedy rule.
+/// @param[in] extraCost    added to a triangle's area in the optimal tiling, >= 0; +infinity:
+///                         the triangle is never used. Asked first only of the least-area
+///                         tiling's triangles (that tiling is returned when they all cost 0). The
+///                         slab's crossing test goes here, so that a fill goes round its neighbours
+///                         instead of through them (or, where it cannot, crosses as few as it can).
+///                         Null: area only. Ignored by the greedy rule.
 /// @return the triangles, or nullopt when every tiling needs an avoided rung or a triangle of
 ///         infinite cost
 std::optional<std::vector<Triangle>> tileChains(

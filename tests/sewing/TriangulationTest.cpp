@@ -133,6 +133,25 @@ TEST(ChainStrip, ExtraCostSteersTheOptimalTilingRoundAForbiddenTriangle) {
                           [](const Triangle&) { return std::numeric_limits<double>::infinity(); }));
 }
 
+TEST(ChainStrip, AFreeLeastAreaTilingIsReturnedAfterAskingOnlyItsOwnTriangles) {
+  const PointCloud cloud = test::makeStackCloud(
+      {{0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}}, {1, {{0, 0.2}, {2, 0.2}, {4, 0.2}}}},
+      {1, 1, 1});
+  const std::vector<PointId> lower{0, 1, 2, 3, 4}, upper{5, 6, 7};
+  const auto free = tileChains(cloud, lower, upper, nullptr, 1000);
+  ASSERT_TRUE(free);
+  // A cost on triangles the least-area tiling does not use changes nothing, and the cost is
+  // asked of its 6 triangles only (the full search asks of every candidate: 2 n m = 16 here).
+  std::vector<Triangle> asked;
+  const auto same = tileChains(cloud, lower, upper, nullptr, 1000, [&](const Triangle& t) {
+    asked.push_back(t);
+    return std::find(free->begin(), free->end(), t) == free->end() ? 1e9 : 0.0;
+  });
+  ASSERT_TRUE(same);
+  EXPECT_EQ(*free, *same);
+  EXPECT_EQ(*free, asked);
+}
+
 TEST(SlabHoles, GapBesideOnePatchIsOneLoopOfBothChainsAndItsRungs) {
   // Two octagons on slices 0 and 1 (ids 0..7 and 8..15); a patch sews lower 0..3 to upper 8..11.
   std::vector<Vec2> octagon;
