@@ -95,12 +95,22 @@ TEST(MinArea, QuadPicksTheShorterDiagonalOfAFoldedQuad) {
   EXPECT_FALSE(minAreaTriangulation(cloud, ids(4), [](PointId, PointId) { return true; }));
 }
 
+// A chain of 5 points on slice 0 (ids 0..4) under a chain of 3 on slice 1 (ids 5..7).
+struct TwoChains {
+  PointCloud cloud;
+  std::vector<PointId> lower, upper;
+};
+TwoChains fiveOverThree() {
+  return {test::makeStackCloud(
+              {{0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}}, {1, {{0, 0.2}, {2, 0.2}, {4, 0.2}}}},
+              {1, 1, 1}),
+          {0, 1, 2, 3, 4},
+          {5, 6, 7}};
+}
+
 TEST(ChainStrip, UsesEveryChainEdgeOnceAndBothEndRungs) {
-  // 5 points on slice 0 and 3 on slice 1: 4 + 2 = 6 triangles.
-  const PointCloud cloud = test::makeStackCloud(
-      {{0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}}, {1, {{0, 0.2}, {2, 0.2}, {4, 0.2}}}},
-      {1, 1, 1});
-  const std::vector<PointId> lower{0, 1, 2, 3, 4}, upper{5, 6, 7};
+  // 4 + 2 = 6 triangles.
+  const auto [cloud, lower, upper] = fiveOverThree();
   const auto tris = tileChains(cloud, lower, upper, nullptr, 1000);
   ASSERT_TRUE(tris);
   EXPECT_EQ(6u, tris->size());
@@ -113,10 +123,7 @@ TEST(ChainStrip, UsesEveryChainEdgeOnceAndBothEndRungs) {
 }
 
 TEST(ChainStrip, ExtraCostSteersTheOptimalTilingRoundAForbiddenTriangle) {
-  const PointCloud cloud = test::makeStackCloud(
-      {{0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}}, {1, {{0, 0.2}, {2, 0.2}, {4, 0.2}}}},
-      {1, 1, 1});
-  const std::vector<PointId> lower{0, 1, 2, 3, 4}, upper{5, 6, 7};
+  const auto [cloud, lower, upper] = fiveOverThree();
   const auto free = tileChains(cloud, lower, upper, nullptr, 1000);
   ASSERT_TRUE(free);
   // Forbid the first triangle of the least-area tiling: another tiling of 6 triangles without it.
@@ -134,10 +141,7 @@ TEST(ChainStrip, ExtraCostSteersTheOptimalTilingRoundAForbiddenTriangle) {
 }
 
 TEST(ChainStrip, AFreeLeastAreaTilingIsReturnedAfterAskingOnlyItsOwnTriangles) {
-  const PointCloud cloud = test::makeStackCloud(
-      {{0, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}}, {1, {{0, 0.2}, {2, 0.2}, {4, 0.2}}}},
-      {1, 1, 1});
-  const std::vector<PointId> lower{0, 1, 2, 3, 4}, upper{5, 6, 7};
+  const auto [cloud, lower, upper] = fiveOverThree();
   const auto free = tileChains(cloud, lower, upper, nullptr, 1000);
   ASSERT_TRUE(free);
   // A cost on triangles the least-area tiling does not use changes nothing, and the cost is
