@@ -51,14 +51,19 @@ class BoxTree {
       all = {all.lo.cwiseMin(boxes[i].lo), all.hi.cwiseMax(boxes[i].hi)};
     const Vec3 extent = (all.hi - all.lo).cwiseMax(Vec3::Constant(1e-300));
     const Vec3 scale = Vec3::Constant(double((1 << 21) - 1)).cwiseQuotient(2 * extent);
+    // In range before the cast: coordinates near the double's limit overflow the extent to
+    // infinity and the scale to 0 (NaN here); the order is then arbitrary, never undefined.
+    auto cell = [](double v) -> std::uint64_t {
+      constexpr double kCells = 1 << 21;
+      return v >= 0 && v < kCells ? static_cast<std::uint64_t>(v) : v >= kCells ? (1 << 21) - 1 : 0;
+    };
     std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(items.size());
     for (std::size_t k = 0; k < items.size(); ++k) {
       const Box& b = boxes[items[k]];
       const Vec3 q = (b.lo + b.hi - 2 * all.lo).cwiseProduct(scale);
-      keyed[k] = {spreadBits(static_cast<std::uint64_t>(q.x())) |
-                      spreadBits(static_cast<std::uint64_t>(q.y())) << 1 |
-                      spreadBits(static_cast<std::uint64_t>(q.z())) << 2,
-                  items[k]};
+      keyed[k] = {
+          spreadBits(cell(q.x())) | spreadBits(cell(q.y())) << 1 | spreadBits(cell(q.z())) << 2,
+          items[k]};
     }
     std::sort(keyed.begin(), keyed.end());
     items_.resize(keyed.size());

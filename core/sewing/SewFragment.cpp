@@ -212,7 +212,11 @@ class BoxGrid {
     // About one item per cell on a square-ish grid.
     const double side = std::max(std::sqrt(extent.x() * extent.y() / double(items_.size())),
                                  std::max(extent.x(), extent.y()) / 1024.0);
-    if (!(side > 0)) return;
+    // Scanned whole when the grid cannot be laid (no extent, or coordinates so large that the
+    // extent is not finite).
+    if (!(side > 0) || !std::isfinite(side) || !std::isfinite(extent.x() / side) ||
+        !std::isfinite(extent.y() / side))
+      return;
     cell_ = side;
     nx_ = static_cast<int>(extent.x() / side) + 1;
     ny_ = static_cast<int>(extent.y() / side) + 1;
@@ -221,6 +225,12 @@ class BoxGrid {
       std::vector<std::uint32_t> fill;
       if (pass == 1) {
         for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+        // Items far larger than the cells (a long cap triangle over a short hole) would fill
+        // every cell's list: then the list is scanned whole instead.
+        if (start_.back() > kMaxMembersPerItem * items_.size()) {
+          start_.clear();
+          return;
+        }
         members_.resize(start_.back());
         fill.assign(start_.begin(), start_.end() - 1);
       }
@@ -263,9 +273,11 @@ class BoxGrid {
 
  private:
   static constexpr std::size_t kScanBelow = 48;
+  static constexpr std::size_t kMaxMembersPerItem = 64;
   std::array<int, 4> cells(const Eigen::AlignedBox3d& b) const {
-    auto at = [&](double v, double o, int n) {
-      return std::clamp(static_cast<int>(std::floor((v - o) / cell_)), 0, n - 1);
+    auto at = [&](double v, double o, int n) {  // clamped before the cast (boxes reach past)
+      const double c = std::floor((v - o) / cell_);
+      return c >= n - 1 ? n - 1 : c > 0 ? static_cast<int>(c) : 0;  // NaN: cell 0
     };
     return {at(b.min().x(), origin_.x(), nx_), at(b.min().y(), origin_.y(), ny_),
             at(b.max().x(), origin_.x(), nx_), at(b.max().y(), origin_.y(), ny_)};
