@@ -13,9 +13,8 @@ EdgeTable buildEdgeTable(std::span<const Triangle> triangles) {
     if (a == b) return std::nullopt;
     return EdgeUse{std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(t), a < b};
   };
-  PointId maxId = 0;
-  for (const Triangle& t : triangles) maxId = std::max({maxId, t[0], t[1], t[2]});
-  if (maxId > 3 * triangles.size() + 64) {  // sparse ids: one comparison sort
+  const PointId maxId = maxPointId(triangles);
+  if (!idsAreDense(triangles, maxId)) {  // sparse ids: one comparison sort
     table.uses.reserve(triangles.size() * 3);
     for (std::size_t t = 0; t < triangles.size(); ++t)
       for (int k = 0; k < 3; ++k)

@@ -5,7 +5,9 @@
 /// complex edges), and a validator must be able to count exactly what it would refuse.
 #include "core/geometry/PointCloud.h"
 
+#include <algorithm>
 #include <array>
+#include <span>
 #include <vector>
 
 namespace fm {
@@ -29,6 +31,19 @@ struct TriangleSoup {
     step.push_back(stepId);
   }
 };
+
+/// The largest index @p triangles use (0 when there are none).
+inline PointId maxPointId(std::span<const Triangle> triangles) {
+  PointId maxId = 0;
+  for (const Triangle& t : triangles) maxId = std::max({maxId, t[0], t[1], t[2]});
+  return maxId;
+}
+
+/// True when an array over every id up to @p maxId (maxPointId) is not much larger than the
+/// triangles' corners: the validators then bucket by id in one pass instead of sorting.
+inline bool idsAreDense(std::span<const Triangle> triangles, PointId maxId) {
+  return maxId <= 3 * triangles.size() + 64;
+}
 
 /// The positions of a point cloud, for the functions that take plain vertex arrays.
 inline std::vector<Vec3> positionsOf(const PointCloud& cloud) {

@@ -50,10 +50,9 @@ std::size_t componentsOf(std::size_t triangleCount, const EdgeTable& table) {
 // The ids the triangles use, ascending, each once. Dense ids (the usual case: a fragment's
 // points) are marked in one pass; sparse ones are sorted.
 std::vector<PointId> usedIds(std::span<const Triangle> triangles) {
-  PointId maxId = 0;
-  for (const Triangle& t : triangles) maxId = std::max({maxId, t[0], t[1], t[2]});
+  const PointId maxId = maxPointId(triangles);
   std::vector<PointId> ids;
-  if (maxId <= 3 * triangles.size() + 64) {
+  if (idsAreDense(triangles, maxId)) {
     std::vector<char> used(triangles.empty() ? 0 : std::size_t{maxId} + 1, 0);
     for (const Triangle& t : triangles)
       for (PointId v : t) used[v] = 1;
@@ -72,8 +71,9 @@ std::size_t usedVertexCount(std::span<const Triangle> triangles) {
   return usedIds(triangles).size();
 }
 
-long eulerOf(std::span<const Triangle> triangles, const EdgeTable& table) {
-  return static_cast<long>(usedVertexCount(triangles)) - static_cast<long>(table.edgeCount()) +
+// V - E + F, with V the used vertices counted by the caller.
+long eulerOf(std::size_t vertices, std::span<const Triangle> triangles, const EdgeTable& table) {
+  return static_cast<long>(vertices) - static_cast<long>(table.edgeCount()) +
          static_cast<long>(triangles.size());
 }
 
@@ -149,9 +149,8 @@ std::vector<PointId> nonManifoldVertices(std::span<const Triangle> triangles) {
     PointId other;
     std::uint32_t corner;
   };
-  PointId maxId = 0;
-  for (const Triangle& tri : triangles) maxId = std::max({maxId, tri[0], tri[1], tri[2]});
-  if (maxId > 3 * triangles.size() + 64) {  // sparse ids: bucket their ranks instead
+  const PointId maxId = maxPointId(triangles);
+  if (!idsAreDense(triangles, maxId)) {  // sparse ids: bucket their ranks instead
     std::vector<PointId> ids;
     ids.reserve(3 * triangles.size());
     for (const Triangle& tri : triangles) ids.insert(ids.end(), tri.begin(), tri.end());
@@ -228,7 +227,7 @@ std::size_t countComponents(std::span<const Triangle> triangles) {
 }
 
 long eulerCharacteristic(std::span<const Triangle> triangles) {
-  return eulerOf(triangles, buildEdgeTable(triangles));
+  return eulerOf(usedVertexCount(triangles), triangles, buildEdgeTable(triangles));
 }
 
 double signedVolume(std::span<const Vec3> positions, std::span<const Triangle> triangles) {
@@ -344,7 +343,7 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
   const std::vector<std::size_t> label = componentLabels(soup.triangles.size(), table);
   r.components = label.empty() ? 0 : *std::max_element(label.begin(), label.end()) + 1;
   r.invertedComponents = countInvertedComponents(positions, soup.triangles, label, r.components);
-  r.euler = eulerOf(soup.triangles, table);
+  r.euler = eulerOf(r.vertices, soup.triangles, table);
   r.degenerate = countDegenerateTriangles(positions, inRange);
   r.volumeMm3 = signedVolume(positions, inRange);
   r.areaMm2 = surfaceArea(positions, inRange);

@@ -204,7 +204,7 @@ constexpr double kStrayArea = 16.0;
 // list is scanned whole.
 class BoxGrid {
  public:
-  using Item = std::pair<Eigen::AlignedBox3d, Triangle>;
+  using Item = std::pair<Eigen::AlignedBox3d, std::size_t>;  ///< a box and a soup index
   BoxGrid(std::vector<Item> items, const Eigen::AlignedBox3d& reach) : items_(std::move(items)) {
     if (items_.size() < kScanBelow || reach.isEmpty()) return;
     origin_ = reach.min().head<2>();
@@ -249,7 +249,7 @@ class BoxGrid {
     seen_.assign(items_.size(), 0);
   }
 
-  /// Calls @p visit(triangle) once for each item whose box meets @p box, until it returns false.
+  /// Calls @p visit(index) once for each item whose box meets @p box, until it returns false.
   template <typename Visit>
   void forEachNear(const Eigen::AlignedBox3d& box, Visit&& visit) const {
     if (start_.empty()) {
@@ -364,13 +364,21 @@ class Sewer {
   bool exists(PointId a, PointId b) const { return guard_.hasEdge(a, b); }
   /// True when a triangle of @p tris crosses a triangle already in slice pair (k, k + 1) or in
   /// the caps on its two slices (the only triangles a slice-pair fill can meet).
-  bool crossesSlab(const std::vector<Triangle>& tris, int k) const;
-  std::vector<std::pair<Eigen::AlignedBox3d, std::size_t>> nearInSlab(
-      const std::vector<Triangle>& tris, int k) const;
+  bool crossesSlab(const std::vector<Triangle>& tris, int k) const {
+    return crossingsWithSlab(tris, k, true, true) > 0;
+  }
+  /// Crossing pairs of @p tris with slice pair k's triangles and among themselves (with
+  /// @p withPending, with the running fill's too); with @p firstOnly it stops at the first.
+  std::size_t crossingsWithSlab(const std::vector<Triangle>& tris, int k, bool withPending,
+                                bool firstOnly) const;
+  /// Slice pair k's soup triangles whose box meets @p reach, with their boxes.
+  std::vector<BoxGrid::Item> nearInSlab(const Eigen::AlignedBox3d& reach, int k) const;
   Eigen::AlignedBox3d boxOf(const Triangle& t) const;
   /// How many pairs of a triangle of @p tris and one already in slice pair (k, k + 1), or two of
   /// @p tris, intersect.
-  std::size_t countCrossings(const std::vector<Triangle>& tris, int k) const;
+  std::size_t countCrossings(const std::vector<Triangle>& tris, int k) const {
+    return crossingsWithSlab(tris, k, false, false);
+  }
   void registerTriangle(std::size_t index);
   /// Whether candidate @p t may not join a slice pair holding @p u: they intersect beyond what
   /// they share, or @p t repeats @p u's corners (a double cover), or @p t is degenerate (zero
@@ -420,21 +428,15 @@ class Sewer {
   mutable std::unordered_map<Triangle, std::uint32_t, TriangleHash> soupCrossings_;
 };
 
-// The slab's triangles that may meet @p tris: those whose box meets the box of all of them, a
-// scan of the slab's list per fill instead of one per new triangle (a slice pair holds a few
-// triangles per contour point, so the per-triangle scan grew as points per slice squared).
-std::vector<std::pair<Eigen::AlignedBox3d, std::size_t>> Sewer::nearInSlab(
-    const std::vector<Triangle>& tris, int k) const {
-  std::vector<std::pair<Eigen::AlignedBox3d, std::size_t>> near;
-  auto it = slabIndex_.find(k);
-  if (it == slabIndex_.end() || tris.empty()) return near;
-  Eigen::AlignedBox3d reach;
-  for (const Triangle& t : tris)
-    for (PointId v : t) reach.extend(positions_[v]);
-  for (std::size_t u : it->second) {
-    const Eigen::AlignedBox3d b = boxOf(result_.soup.triangles[u]);
-    if (b.intersects(reach)) near.emplace_back(b, u);
-  }
+// Scanning the slab's list once per fill for the fill's box, not once per new triangle: a slice
+// pair holds a few triangles per contour point, so the per-triangle scan grew as points per
+// slice squared.
+std::vector<BoxGrid::Item> Sewer::nearInSlab(const Eigen::AlignedBox3d& reach, int k) const {
+  std::vector<BoxGrid::Item> near;
+  if (auto it = slabIndex_.find(k); it != slabIndex_.end())
+    for (std::size_t u : it->second)
+      if (const Eigen::AlignedBox3d b = boxOf(result_.soup.triangles[u]); b.intersects(reach))
+        near.emplace_back(b, u);
   return near;
 }
 
@@ -444,30 +446,26 @@ Eigen::AlignedBox3d Sewer::boxOf(const Triangle& t) const {
   return b;
 }
 
-bool Sewer::crossesSlab(const std::vector<Triangle>& tris, int k) const {
-  const auto near = nearInSlab(tris, k);
-  for (std::size_t a = 0; a < tris.size(); ++a) {
-    const Eigen::AlignedBox3d ba = boxOf(tris[a]);
-    for (const auto& [bu, u] : near)
-      if (ba.intersects(bu) && crosses(tris[a], result_.soup.triangles[u])) return true;
-    for (std::size_t b = a + 1; b < tris.size(); ++b)
-      if (ba.intersects(boxOf(tris[b])) && crosses(tris[a], tris[b])) return true;
-    if (pending_)
-      for (const Triangle& tp : *pending_)
-        if (ba.intersects(boxOf(tp)) && crosses(tris[a], tp)) return true;
-  }
-  return false;
-}
-
-std::size_t Sewer::countCrossings(const std::vector<Triangle>& tris, int k) const {
-  const auto near = nearInSlab(tris, k);
+std::size_t Sewer::crossingsWithSlab(const std::vector<Triangle>& tris, int k, bool withPending,
+                                     bool firstOnly) const {
+  Eigen::AlignedBox3d reach;
+  for (const Triangle& t : tris) reach.extend(boxOf(t));
+  const std::vector<BoxGrid::Item> near = nearInSlab(reach, k);
   std::size_t n = 0;
+  auto count = [&](const Triangle& t, const Eigen::AlignedBox3d& bt, const Triangle& u,
+                   const Eigen::AlignedBox3d& bu) {
+    n += bt.intersects(bu) && crosses(t, u);
+    return firstOnly && n > 0;
+  };
   for (std::size_t a = 0; a < tris.size(); ++a) {
     const Eigen::AlignedBox3d ba = boxOf(tris[a]);
     for (const auto& [bu, u] : near)
-      if (ba.intersects(bu) && crosses(tris[a], result_.soup.triangles[u])) ++n;
+      if (count(tris[a], ba, result_.soup.triangles[u], bu)) return n;
     for (std::size_t b = a + 1; b < tris.size(); ++b)
-      if (ba.intersects(boxOf(tris[b])) && crosses(tris[a], tris[b])) ++n;
+      if (count(tris[a], ba, tris[b], boxOf(tris[b]))) return n;
+    if (withPending && pending_)
+      for (const Triangle& tp : *pending_)
+        if (count(tris[a], ba, tp, boxOf(tp))) return n;
   }
   return n;
 }
@@ -525,17 +523,14 @@ void Sewer::prunePatches() {
   // triangle cannot be repaired in place, and keeping it makes every later fill around it fail
   // or cross. Set it aside with its strip neighbours, so that the hole it leaves is wide enough
   // for the seam sewing's crossing-aware optimal tiling to re-tile.
-  struct Ref {
-    std::size_t patch, index;
-  };
-  std::vector<Ref> refs;
-  std::vector<Triangle> all;
+  std::vector<Triangle> all;         // every patch triangle, patch by patch
+  std::vector<std::size_t> patchOf;  // the patch of each
   for (std::size_t p = 0; p < patchTriangles_.size(); ++p)
-    for (std::size_t i = 0; i < patchTriangles_[p].size(); ++i) {
-      refs.push_back({p, i});
-      all.push_back(patchTriangles_[p][i]);
+    for (const Triangle& t : patchTriangles_[p]) {
+      all.push_back(t);
+      patchOf.push_back(p);
     }
-  std::vector<char> bad(refs.size(), 0);
+  std::vector<char> bad(all.size(), 0);
 
   // One edge table over every patch triangle (a linear counting sort): a half-edge used twice
   // is two uses of one edge in the same direction; two triangles over the same three corners
@@ -598,17 +593,17 @@ void Sewer::prunePatches() {
       for (const EdgeUse& u : uses)
         if (bad[u.triangle])
           for (const EdgeUse& w : uses)
-            if (refs[w.triangle].patch == refs[u.triangle].patch) grown[w.triangle] = 1;
+            if (patchOf[w.triangle] == patchOf[u.triangle]) grown[w.triangle] = 1;
     }
     bad = std::move(grown);
   }
 
   std::vector<std::vector<Triangle>> kept(patchTriangles_.size());
-  for (std::size_t r = 0; r < refs.size(); ++r) {
+  for (std::size_t r = 0; r < all.size(); ++r) {
     if (bad[r])
       ++result_.counts.prunedPatchTriangles;
     else
-      kept[refs[r].patch].push_back(all[r]);
+      kept[patchOf[r]].push_back(all[r]);
   }
   patchTriangles_ = std::move(kept);
 }
@@ -619,21 +614,12 @@ std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const Po
   Eigen::AlignedBox3d reach;
   for (PointId v : lower) reach.extend(positions_[v]);
   for (PointId v : upper) reach.extend(positions_[v]);
-  auto box = [&](const Triangle& t) {
-    Eigen::AlignedBox3d b;
-    for (PointId v : t) b.extend(positions_[v]);
-    return b;
-  };
   // Every candidate lies in the chains' box: only the slab's triangles meeting it can matter.
-  std::vector<std::pair<Eigen::AlignedBox3d, Triangle>> near, nearPending;
-  if (auto it = slabIndex_.find(k); it != slabIndex_.end())
-    for (std::size_t u : it->second) {
-      const Triangle& tu = result_.soup.triangles[u];
-      if (const Eigen::AlignedBox3d b = box(tu); b.intersects(reach)) near.emplace_back(b, tu);
-    }
+  std::vector<BoxGrid::Item> near = nearInSlab(reach, k);
+  std::vector<std::pair<Eigen::AlignedBox3d, Triangle>> nearPending;
   if (pending_)  // the strips this fill made already (the other side of a saddle's bridge)
     for (const Triangle& tp : *pending_)
-      if (const Eigen::AlignedBox3d b = box(tp); b.intersects(reach))
+      if (const Eigen::AlignedBox3d b = boxOf(tp); b.intersects(reach))
         nearPending.emplace_back(b, tp);
   // The tiling evaluates about 2 n m candidate triangles, each against every nearby slab
   // triangle with exact predicates. Past this many tests (a wide hole in a crowded slice pair)
@@ -651,32 +637,31 @@ std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const Po
   // bridge tried; a plain strip or ring asks about each candidate once, and would only pay for
   // the table.
   const bool remember = fillDepth_ >= 2;
-  return
-      [this, grid, nearPending = std::move(nearPending), box, forbid, remember](const Triangle& t) {
-        const Eigen::AlignedBox3d bt = box(t);
-        // The soup does not change within one fill (its sub-holes, a saddle's bridge trials), and
-        // any soup triangle whose box meets the candidate's is in every such near list (the
-        // candidate lies in each reach): a candidate's crossings with the soup are counted once
-        // per fill. A count cut short (forbid) is not kept.
-        std::uint32_t crossings = 0;
-        const auto it = remember ? soupCrossings_.find(t) : soupCrossings_.end();
-        if (it != soupCrossings_.end()) {
-          crossings = it->second;
-        } else {
-          grid->forEachNear(bt, [&](const Triangle& u) {
-            if (crosses(t, u)) ++crossings;
-            return !(forbid && crossings > 0);
-          });
-          if (remember && (!forbid || crossings == 0)) soupCrossings_.emplace(t, crossings);
-        }
-        if (forbid && crossings > 0) return kInf;
-        for (const auto& [b, u] : nearPending)
-          if (bt.intersects(b) && crosses(t, u)) {
-            if (forbid) return kInf;
-            ++crossings;
-          }
-        return kCrossingCost * crossings;
-      };
+  return [this, grid, nearPending = std::move(nearPending), forbid, remember](const Triangle& t) {
+    const Eigen::AlignedBox3d bt = boxOf(t);
+    // The soup does not change within one fill (its sub-holes, a saddle's bridge trials), and
+    // any soup triangle whose box meets the candidate's is in every such near list (the
+    // candidate lies in each reach): a candidate's crossings with the soup are counted once
+    // per fill. A count cut short (forbid) is not kept.
+    std::uint32_t crossings = 0;
+    const auto it = remember ? soupCrossings_.find(t) : soupCrossings_.end();
+    if (it != soupCrossings_.end()) {
+      crossings = it->second;
+    } else {
+      grid->forEachNear(bt, [&](std::size_t u) {
+        if (crosses(t, result_.soup.triangles[u])) ++crossings;
+        return !(forbid && crossings > 0);
+      });
+      if (remember && (!forbid || crossings == 0)) soupCrossings_.emplace(t, crossings);
+    }
+    if (forbid && crossings > 0) return kInf;
+    for (const auto& [b, u] : nearPending)
+      if (bt.intersects(b) && crosses(t, u)) {
+        if (forbid) return kInf;
+        ++crossings;
+      }
+    return kCrossingCost * crossings;
+  };
 }
 
 void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
