@@ -328,6 +328,8 @@ class Sewer {
   /// surface is: centroid inside both slices' regions (the bone's inside) or outside both
   /// (empty space). A strip between two contours lies where exactly one slice has bone.
   double strayArea(std::span<const Triangle> tris, int k) const;
+  /// Whether @p t (slice pair k, k + 1) is a wide triangle that strays (see strayArea).
+  bool strays(const Triangle& t, int k) const;
   /// Why a ledge is looked for: every strip folds (shortest ledges first, the first that tiles
   /// wins), or the strip is a fan standing over empty space or bone (longest ledges first, one
   /// that takes most of the stray area away wins).
@@ -583,6 +585,13 @@ void Sewer::prunePatches() {
       }
   }
 
+  // A wide triangle standing over bone or empty space (strays): a strip's end fan across a
+  // thin bar to the far side of its own contour, or over a notch. Its far side is no surface.
+  for (std::size_t r = 0; r < all.size(); ++r)
+    if (strategy_.strayPatches && !bad[r] &&
+        sliceRange(cloud_, all[r]).second == firstSlice[r] + 1 && strays(all[r], firstSlice[r]))
+      bad[r] = 1;
+
   // Widen each set-aside region by its edge neighbours (same patch), so the re-tiling has
   // room to go round the strip it crossed.
   constexpr int kRings = 2;
@@ -786,23 +795,26 @@ bool Sewer::insideSlice(const Vec2& p, int slice) const {
   return in;
 }
 
-double Sewer::strayArea(std::span<const Triangle> tris, int k) const {
+bool Sewer::strays(const Triangle& t, int k) const {
   // Only triangles with a rung (an edge between the slices) longer than this many voxels in
   // plane: between neighbouring contours rungs are about one voxel, and the region tests walk
   // both slices.
   constexpr double kWideRung = 2.0;
-  double area = 0.0;
-  for (const Triangle& t : tris) {
-    double rung = 0.0;
-    for (int e = 0; e < 3; ++e) {
-      const auto &p = cloud_[t[e]], &q = cloud_[t[(e + 1) % 3]];
-      if (p.slice != q.slice) rung = std::max(rung, (p.grid - q.grid).norm());
-    }
-    if (rung <= kWideRung) continue;
-    const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
-    if (insideSlice(c, k) == insideSlice(c, k + 1))
-      area += 0.5 * std::abs(orient(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid));
+  double rung = 0.0;
+  for (int e = 0; e < 3; ++e) {
+    const auto &p = cloud_[t[e]], &q = cloud_[t[(e + 1) % 3]];
+    if (p.slice != q.slice) rung = std::max(rung, (p.grid - q.grid).norm());
   }
+  if (rung <= kWideRung) return false;
+  const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
+  return insideSlice(c, k) == insideSlice(c, k + 1);
+}
+
+double Sewer::strayArea(std::span<const Triangle> tris, int k) const {
+  double area = 0.0;
+  for (const Triangle& t : tris)
+    if (strays(t, k))
+      area += 0.5 * std::abs(orient(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid));
   return area;
 }
 
@@ -1656,12 +1668,12 @@ void Sewer::addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int s
 }
 
 SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
-  collectPatches(patchesPerLeaf);
-
   std::map<int, std::vector<std::uint32_t>>& contoursBySlice = contoursBySlice_;
   for (std::uint32_t c = 0; c < cloud_.contourCount(); ++c)
     if (cloud_.contourStart[c + 1] > cloud_.contourStart[c])
       contoursBySlice[cloud_[cloud_.contourStart[c]].slice].push_back(c);
+  collectPatches(patchesPerLeaf);
+
   // Every slice pair that has contours on either side, including the pair below the first slice
   // and above the last: there the whole contours are the stack's caps.
   std::set<int> slabs;

@@ -51,13 +51,19 @@ struct SewingStrategy {
   /// Overhangs: a hole whose strips all fold has its ledge (a part of one chain over a region the
   /// other slice does not cover) capped flat over its own points, the rest tiled as usual.
   bool ledges = true;
+  /// Stray patch triangles: a patch triangle standing wide over bone or empty space (a strip's
+  /// end fan across a thin bar, or over a notch) is set aside before sewing, with its strip
+  /// neighbours, and the seams re-tile the hole.
+  bool strayPatches = true;
 };
-inline constexpr int kSewingStrategyCount = 3;
-/// 0: region tests and ledges; 1: region tests only; 2: the closest-bridge rules alone.
+inline constexpr int kSewingStrategyCount = 4;
+/// 0: region tests, ledges and stray patch triangles set aside; 1: region tests and ledges;
+/// 2: region tests only; 3: the closest-bridge rules alone.
 constexpr SewingStrategy sewingStrategy(int index) {
-  return index == 0   ? SewingStrategy{true, true}
-         : index == 1 ? SewingStrategy{true, false}
-                      : SewingStrategy{false, false};
+  return index == 0   ? SewingStrategy{true, true, true}
+         : index == 1 ? SewingStrategy{true, true, false}
+         : index == 2 ? SewingStrategy{true, false, false}
+                      : SewingStrategy{false, false, false};
 }
 
 /// Sews the patches of one fragment piece.

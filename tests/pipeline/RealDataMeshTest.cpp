@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -34,6 +35,8 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
   ASSERT_FALSE(pipeline.pieces().empty());
   const auto spacing = pipeline.labels()->GetSpacing();
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
+  const double diagonal =
+      std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
   std::size_t large = 0;
   for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
     const FragmentMesher& m = *pipeline.pieces()[i];
@@ -70,11 +73,17 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
       const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
       const double mcVolume = signedVolume(mc.positions, mc.triangles);
       EXPECT_NEAR(r.volumeMm3 / mcVolume, 1.0, 0.01) << r.volumeMm3 << " vs " << mcVolume;
+      // And it stays within one voxel diagonal of that surface everywhere (sampled Hausdorff).
+      const std::vector<Vec3> ours = positionsOf(m.cloud());
+      const DistanceReport d =
+          surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
+      EXPECT_LE(d.hausdorffMm, diagonal) << "mean " << d.meanMm << " mm";
       ++large;
     }
   }
-  // Measured (2026-12-13, sewing strategies, cleft bridges, ledges, island merging): every large
-  // piece of 001 (4) and 002 (5) valid, one component, volume within 0.4 % of the outer MC's.
+  // Measured (2026-12-13, stray patch triangles set aside): every large piece of 001 (4) and 002
+  // (5) valid, one component, volume within 0.6 % / 0.9 % of the outer MC's, Hausdorff to it
+  // 0.55-1.24 mm (001, diagonal 1.57 mm) and 0.70-1.07 mm (002, diagonal 1.33 mm).
   EXPECT_GE(large, 4u);
 }
 

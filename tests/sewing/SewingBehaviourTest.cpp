@@ -184,6 +184,49 @@ TEST(Sewing, AFanOverALobeWithNothingAboveIsReplacedByTheLobeCappedFlat) {
   EXPECT_GT(flatArea, 0.5 * 69.0);
 }
 
+TEST(Sewing, APatchFanAcrossAThinBarIsSetAsideAndTheWallsAreSewn) {
+  // A bar 30 x 8 mm on slices 0..3. The patch fans five points of its top side on slice 1 to one
+  // point of its bottom side on slice 2 (what a strip's end fan does when a cone holds both
+  // sides of a thin bar): a wall through the bone, 8 mm from any surface. The sewing must set
+  // it aside and sew the bar's two sides as walls.
+  const auto bar = [](int i, int j) { return i >= 5 && i < 35 && j >= 5 && j < 13; };
+  std::vector<test::MmLoop> loops;
+  for (int k = 0; k <= 3; ++k)
+    for (const std::vector<Vec2>& c : test::marchingSquares(40, 18, bar)) loops.push_back({k, c});
+  const PointCloud cloud = test::makeStackCloud(loops, {1, 1, 1});
+  const auto find = [&](int slice, double x, double y) {
+    for (PointId v = 0; v < cloud.size(); ++v)
+      if (cloud[v].slice == slice && (cloud[v].grid - Vec2(x, y)).norm() < 1e-9) return v;
+    ADD_FAILURE() << "no point at " << x << ", " << y << " on slice " << slice;
+    return PointId{0};
+  };
+  // Along the top side (y 12.5) the contour runs towards -x: consecutive ids, outward order.
+  const PointId apex = find(2, 20, 4.5);
+  LeafPatches leaf;
+  const TetraTree tree = TetraTree::build(cloud);
+  leaf.leaf = tree.leaves().front();
+  leaf.patches.resize(1);
+  for (int x = 22; x > 17; --x)
+    leaf.patches[0].triangles.push_back({find(1, x, 12.5), find(1, x - 1, 12.5), apex});
+
+  const SewingResult result = sewFragment(cloud, tree, {leaf});
+  const MeshReport r = validate(cloud, result.soup);
+  EXPECT_TRUE(r.valid());
+  EXPECT_EQ(1u, r.components);
+  EXPECT_GE(result.counts.prunedPatchTriangles, 5u);
+  // No triangle between two slices stands inside the bar: every wall lies on its sides, so a
+  // centroid is within a voxel of the bar's border (x 4.5..34.5, y 4.5..12.5).
+  for (const Triangle& t : result.soup.triangles) {
+    const auto &a = cloud[t[0]], &b = cloud[t[1]], &c = cloud[t[2]];
+    if (a.slice == b.slice && b.slice == c.slice) continue;  // a cap
+    const Vec2 centroid = (a.grid + b.grid + c.grid) / 3.0;
+    EXPECT_FALSE(centroid.x() > 5.5 && centroid.x() < 33.5 && centroid.y() > 5.5 &&
+                 centroid.y() < 11.5)
+        << "a wall inside the bar at " << centroid.transpose() << ", slices " << a.slice << ", "
+        << b.slice << ", " << c.slice;
+  }
+}
+
 TEST(Sewing, RejectsBadOptionsAndNodes) {
   const test::Stack stack = test::cylinder();
   const TetraTree tree = TetraTree::build(stack.cloud);
