@@ -1,44 +1,15 @@
 #include "core/patches/TriangleSetCheck.h"
 
+#include "core/mesh/EdgeTable.h"
+#include "core/mesh/Validate.h"
+
 #include <Eigen/Geometry>  // cross
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
-#include <set>
-#include <unordered_set>
-#include <utility>
+#include <vector>
 
 namespace fm {
-namespace {
-
-/// Number of edge-connected fans among the triangles around each vertex, counted > 1.
-std::size_t countBowties(std::span<const Triangle> triangles) {
-  std::map<PointId, std::vector<std::pair<PointId, PointId>>> around;  // vertex -> opposite edges
-  for (const Triangle& t : triangles) {
-    for (int k = 0; k < 3; ++k) around[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
-  }
-  std::size_t bowties = 0;
-  for (const auto& [vertex, edges] : around) {
-    // Fans = components of the graph on the link vertices whose edges are the opposite edges.
-    std::map<PointId, PointId> parent;
-    auto find = [&](PointId x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    for (const auto& [a, b] : edges) {
-      parent.try_emplace(a, a);
-      parent.try_emplace(b, b);
-      parent[find(a)] = find(b);
-    }
-    std::set<PointId> roots;
-    for (const auto& entry : parent) roots.insert(find(entry.first));
-    if (roots.size() > 1) ++bowties;
-  }
-  return bowties;
-}
-
-}  // namespace
 
 void MinAngleHistogram::add(double minAngleDegrees) {
   const auto bin = static_cast<std::size_t>(std::clamp(minAngleDegrees / 10.0, 0.0, 5.0));
@@ -65,41 +36,44 @@ double minAngleDeg(const PointCloud& cloud, const Triangle& t) {
 
 TriangleSetReport checkTriangles(const PointCloud& cloud, std::span<const Triangle> triangles,
                                  std::span<const PointId> points) {
+  // One sorted edge table and sorted id lists, as the mesh validators do: this runs once per
+  // patch, and the tree-based maps it replaced were half the patch stage's time.
   TriangleSetReport report;
   report.triangles = triangles.size();
-  std::map<std::pair<PointId, PointId>, std::size_t> undirected, directed;
-  std::set<Triangle> seen;
-  std::unordered_set<PointId> used;
-  for (const Triangle& t : triangles) {
-    Triangle key = t;
+  std::vector<Triangle> keys(triangles.begin(), triangles.end());
+  std::vector<PointId> used;
+  used.reserve(3 * triangles.size());
+  for (Triangle& key : keys) {
+    const double angle = minAngleDeg(cloud, key);
     std::sort(key.begin(), key.end());
-    if (!seen.insert(key).second) ++report.duplicateTriangles;
-    const double angle = minAngleDeg(cloud, t);
-    if (key[0] == key[1] || key[1] == key[2] || angle <= 0.0) {
+    if (key[0] == key[1] || key[1] == key[2] || angle <= 0.0)
       ++report.degenerateTriangles;
-    } else {
+    else
       report.minAngles.add(angle);
-    }
-    for (int k = 0; k < 3; ++k) {
-      const PointId a = t[k], b = t[(k + 1) % 3];
-      ++directed[{a, b}];
-      ++undirected[{std::min(a, b), std::max(a, b)}];
-      used.insert(a);
-    }
+    used.insert(used.end(), key.begin(), key.end());
   }
-  for (const auto& [edge, count] : undirected) {
-    if (count > 2) ++report.nonManifoldEdges;
-    if (count == 1) ++report.boundaryEdges;
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t i = 1; i < keys.size(); ++i) report.duplicateTriangles += keys[i] == keys[i - 1];
+
+  const EdgeTable table = buildEdgeTable(triangles);
+  for (std::size_t g = 0; g < table.edgeCount(); ++g) {
+    const std::span<const EdgeUse> uses = table.edge(g);
+    if (uses.size() > 2) ++report.nonManifoldEdges;
+    if (uses.size() == 1) ++report.boundaryEdges;
+    const auto forward =
+        std::count_if(uses.begin(), uses.end(), [](const EdgeUse& u) { return u.forward; });
+    // A directed edge used twice: two neighbours disagree on which side is outside.
+    report.misorientedEdges += (forward > 1) + (std::ssize(uses) - forward > 1);
   }
-  report.nonManifoldVertices = countBowties(triangles);
-  for (const auto& [edge, count] : directed) {
-    if (count > 1) ++report.misorientedEdges;
-  }
-  std::unordered_set<PointId> uncovered;
-  for (PointId p : points) {
-    if (!used.contains(p)) uncovered.insert(p);
-  }
-  report.uncoveredPoints = uncovered.size();
+  report.nonManifoldVertices = countNonManifoldVertices(triangles);
+
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  std::vector<PointId> wanted(points.begin(), points.end());
+  std::sort(wanted.begin(), wanted.end());
+  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  for (PointId p : wanted)
+    report.uncoveredPoints += !std::binary_search(used.begin(), used.end(), p);
   return report;
 }
 
