@@ -35,6 +35,14 @@ TEST(TriangleSetCheck, CountsBoundaryNonManifoldMisorientedDuplicateAndUncovered
   EXPECT_EQ(r.nonManifoldEdges, 1u);
 }
 
+TEST(TriangleSetCheck, TwoFansMeetingAtOneVertexAreOneBowtie) {
+  const PointCloud cloud = squares();
+  std::vector<Triangle> triangles{{0, 1, 4}, {2, 3, 4}};  // they share vertex 4 only
+  EXPECT_EQ(checkTriangles(cloud, triangles, std::vector<PointId>{}).nonManifoldVertices, 1u);
+  triangles.push_back({1, 2, 4});  // the gap between them filled: one fan round 4
+  EXPECT_EQ(checkTriangles(cloud, triangles, std::vector<PointId>{}).nonManifoldVertices, 0u);
+}
+
 TEST(TriangleSetCheck, DegenerateTrianglesAreCountedAndMinAnglesBinned) {
   const PointCloud cloud = squares();
   const std::vector<Triangle> triangles{{0, 0, 1}, {0, 1, 5}};
