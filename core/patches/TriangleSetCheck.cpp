@@ -37,7 +37,7 @@ double minAngleDeg(const PointCloud& cloud, const Triangle& t) {
 TriangleSetReport checkTriangles(const PointCloud& cloud, std::span<const Triangle> triangles,
                                  std::span<const PointId> points) {
   // One sorted edge table and sorted id lists, as the mesh validators do: this runs once per
-  // patch, and the tree-based maps it replaced were half the patch stage's time.
+  // patch, so it must stay linear in the patch (up to the sorts).
   TriangleSetReport report;
   report.triangles = triangles.size();
   std::vector<Triangle> keys(triangles.begin(), triangles.end());

@@ -36,6 +36,8 @@ struct TriangleSetReport {
 };
 
 /// Checks @p triangles over @p cloud; coverage is counted over @p points (duplicates count once).
+/// As in the mesh validators, a side whose two ends are one point is no edge, and a triangle
+/// with a repeated corner belongs to no fan (it is counted as degenerate).
 /// Precondition: every vertex id is a point of @p cloud.
 TriangleSetReport checkTriangles(const PointCloud& cloud, std::span<const Triangle> triangles,
                                  std::span<const PointId> points);

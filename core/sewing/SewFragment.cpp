@@ -587,10 +587,11 @@ void Sewer::prunePatches() {
 
   // A wide triangle standing over bone or empty space (strays): a strip's end fan across a
   // thin bar to the far side of its own contour, or over a notch. Its far side is no surface.
-  for (std::size_t r = 0; r < all.size(); ++r)
-    if (strategy_.strayPatches && !bad[r] &&
-        sliceRange(cloud_, all[r]).second == firstSlice[r] + 1 && strays(all[r], firstSlice[r]))
-      bad[r] = 1;
+  if (strategy_.strayPatches)
+    for (std::size_t r = 0; r < all.size(); ++r)
+      if (!bad[r] && sliceRange(cloud_, all[r]).second == firstSlice[r] + 1 &&
+          strays(all[r], firstSlice[r]))
+        bad[r] = 1;
 
   // Widen each set-aside region by its edge neighbours (same patch), so the re-tiling has
   // room to go round the strip it crossed.

@@ -8,8 +8,10 @@
 /// (its section 3: femoral condyles). Here the contours already say it: on every slice pair
 /// (k, k + 1), what the patches leave uncovered is a set of holes bounded by contour chains
 /// (the seams, where a contour passes from one patch to the next, with any points no patch used)
-/// and by the patches' end rungs (SlabHoles.h). Each hole is assigned to the lowest tree node
-/// holding all the patches around it and filled there, closest first:
+/// and by the patches' end rungs (SlabHoles.h). Patch triangles that cannot stay are set aside
+/// first (they cross one another, reuse a half-edge, or stray: stand wide over bone or empty
+/// space, SewingStrategy::strayPatches), so their holes are among these. Each hole is assigned to
+/// the lowest tree node holding all the patches around it and filled there, closest first:
 /// - two chains (one per slice): the one-to-one rule between them (ChainStrip.h): a Seam step;
 /// - more chains (a branching saddle): a bridge edge on one slice between the two branches splits
 ///   it into two-chain holes: a Branch step;

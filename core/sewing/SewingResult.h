@@ -59,8 +59,9 @@ struct SewingCounts {
                                            ///< the fallback)
   std::size_t prunedPatchTriangles = 0;    ///< patch triangles set aside before sewing because
                                            ///< they cross another patch triangle of their slice
-                                           ///< pair or share a half-edge with one (with their
-                                           ///< strip neighbours); the seams re-tile their holes
+                                           ///< pair, share a half-edge with one, or (strategy 0)
+                                           ///< stray over bone or empty space (with their strip
+                                           ///< neighbours); the seams re-tile their holes
   std::size_t repairRounds = 0;            ///< rounds of the final repair that found defects
   std::size_t repairedTriangles = 0;       ///< triangles the repair took out (crossing or around a
                                            ///< pinched vertex, with their neighbours) and re-tiled

@@ -48,6 +48,8 @@ TEST(TriangleSetCheck, DegenerateTrianglesAreCountedAndMinAnglesBinned) {
   const std::vector<Triangle> triangles{{0, 0, 1}, {0, 1, 5}};
   const TriangleSetReport r = checkTriangles(cloud, triangles, std::vector<PointId>{});
   EXPECT_EQ(r.degenerateTriangles, 1u);
+  EXPECT_EQ(r.boundaryEdges, 2u);      // 1-5 and 5-0: the side 0-0 is no edge
+  EXPECT_EQ(r.nonManifoldEdges, 1u);   // 0-1: twice in the degenerate one, once in the other
   EXPECT_EQ(r.minAngles.bins[4], 1u);  // right isoceles: 45 degrees
   EXPECT_NEAR(r.minAngles.minDeg, 45.0, 1e-9);
   EXPECT_NEAR(minAngleDeg(cloud, triangles[1]), 45.0, 1e-9);

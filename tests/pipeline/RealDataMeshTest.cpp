@@ -70,6 +70,8 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
       EXPECT_TRUE(r.outward);
       EXPECT_EQ(r.selfIntersections, 0u);
       EXPECT_EQ(r.components, 1u);
+      // With the first sewing strategy: the later ones are fallbacks that would hide it failing.
+      EXPECT_EQ(m.sewing().counts.strategy, 0);
       const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
       const double mcVolume = signedVolume(mc.positions, mc.triangles);
       EXPECT_NEAR(r.volumeMm3 / mcVolume, 1.0, 0.01) << r.volumeMm3 << " vs " << mcVolume;
@@ -83,7 +85,7 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
   }
   // Measured (2026-12-13, stray patch triangles set aside): every large piece of 001 (4) and 002
   // (5) valid, one component, volume within 0.6 % / 0.9 % of the outer MC's, Hausdorff to it
-  // 0.55-1.24 mm (001, diagonal 1.57 mm) and 0.70-1.07 mm (002, diagonal 1.33 mm).
+  // 0.55-1.24 mm (001, diagonal 1.58 mm) and 0.70-1.07 mm (002, diagonal 1.33 mm).
   EXPECT_GE(large, 4u);
 }
 

@@ -214,6 +214,7 @@ TEST(Sewing, APatchFanAcrossAThinBarIsSetAsideAndTheWallsAreSewn) {
   EXPECT_TRUE(r.valid());
   EXPECT_EQ(1u, r.components);
   EXPECT_GE(result.counts.prunedPatchTriangles, 5u);
+  EXPECT_EQ(0, result.counts.strategy);
   // No triangle between two slices stands inside the bar: every wall lies on its sides, so a
   // centroid is within a voxel of the bar's border (x 4.5..34.5, y 4.5..12.5).
   for (const Triangle& t : result.soup.triangles) {
@@ -225,6 +226,42 @@ TEST(Sewing, APatchFanAcrossAThinBarIsSetAsideAndTheWallsAreSewn) {
         << "a wall inside the bar at " << centroid.transpose() << ", slices " << a.slice << ", "
         << b.slice << ", " << c.slice;
   }
+}
+
+TEST(Sewing, AWideStripOverWhereOneSliceHasBoneIsKept) {
+  // The bar moves 3 mm in y between slices 1 and 2: a patch strip from its top side on slice 1
+  // (y 12.5) to its top side on slice 2 (y 15.5) has rungs 3 voxels long, but it stands where
+  // only slice 2 has bone, as a wall between two offset contours does. It must stay.
+  const auto bar = [](int shift) {
+    return [shift](int i, int j) { return i >= 5 && i < 35 && j >= 5 + shift && j < 13 + shift; };
+  };
+  std::vector<test::MmLoop> loops;
+  for (int k = 0; k <= 3; ++k)
+    for (const std::vector<Vec2>& c : test::marchingSquares(40, 20, bar(k < 2 ? 0 : 3)))
+      loops.push_back({k, c});
+  const PointCloud cloud = test::makeStackCloud(loops, {1, 1, 1});
+  const auto find = [&](int slice, double x, double y) {
+    for (PointId v = 0; v < cloud.size(); ++v)
+      if (cloud[v].slice == slice && (cloud[v].grid - Vec2(x, y)).norm() < 1e-9) return v;
+    ADD_FAILURE() << "no point at " << x << ", " << y << " on slice " << slice;
+    return PointId{0};
+  };
+  LeafPatches leaf;
+  const TetraTree tree = TetraTree::build(cloud);
+  leaf.leaf = tree.leaves().front();
+  leaf.patches.resize(1);
+  for (int x = 22; x > 17; --x) {  // both top sides run towards -x (counter-clockwise)
+    const PointId a = find(1, x, 12.5), aNext = find(1, x - 1, 12.5);
+    const PointId b = find(2, x, 15.5), bNext = find(2, x - 1, 15.5);
+    leaf.patches[0].triangles.push_back({a, aNext, b});
+    leaf.patches[0].triangles.push_back({bNext, b, aNext});
+  }
+  const SewingResult result = sewFragment(cloud, tree, {leaf});
+  EXPECT_EQ(0u, result.counts.prunedPatchTriangles);
+  EXPECT_EQ(0, result.counts.strategy);
+  const MeshReport r = validate(cloud, result.soup);
+  EXPECT_TRUE(r.valid());
+  EXPECT_EQ(1u, r.components);
 }
 
 TEST(Sewing, RejectsBadOptionsAndNodes) {
