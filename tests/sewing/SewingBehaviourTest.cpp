@@ -184,6 +184,14 @@ TEST(Sewing, AFanOverALobeWithNothingAboveIsReplacedByTheLobeCappedFlat) {
   EXPECT_GT(flatArea, 0.5 * 69.0);
 }
 
+/// The point of @p slice at grid position (x, y); a test failure when there is none.
+PointId pointAt(const PointCloud& cloud, int slice, double x, double y) {
+  for (PointId v = 0; v < cloud.size(); ++v)
+    if (cloud[v].slice == slice && (cloud[v].grid - Vec2(x, y)).norm() < 1e-9) return v;
+  ADD_FAILURE() << "no point at " << x << ", " << y << " on slice " << slice;
+  return 0;
+}
+
 TEST(Sewing, APatchFanAcrossAThinBarIsSetAsideAndTheWallsAreSewn) {
   // A bar 30 x 8 mm on slices 0..3. The patch fans five points of its top side on slice 1 to one
   // point of its bottom side on slice 2 (what a strip's end fan does when a cone holds both
@@ -194,20 +202,15 @@ TEST(Sewing, APatchFanAcrossAThinBarIsSetAsideAndTheWallsAreSewn) {
   for (int k = 0; k <= 3; ++k)
     for (const std::vector<Vec2>& c : test::marchingSquares(40, 18, bar)) loops.push_back({k, c});
   const PointCloud cloud = test::makeStackCloud(loops, {1, 1, 1});
-  const auto find = [&](int slice, double x, double y) {
-    for (PointId v = 0; v < cloud.size(); ++v)
-      if (cloud[v].slice == slice && (cloud[v].grid - Vec2(x, y)).norm() < 1e-9) return v;
-    ADD_FAILURE() << "no point at " << x << ", " << y << " on slice " << slice;
-    return PointId{0};
-  };
   // Along the top side (y 12.5) the contour runs towards -x: consecutive ids, outward order.
-  const PointId apex = find(2, 20, 4.5);
+  const PointId apex = pointAt(cloud, 2, 20, 4.5);
   LeafPatches leaf;
   const TetraTree tree = TetraTree::build(cloud);
   leaf.leaf = tree.leaves().front();
   leaf.patches.resize(1);
   for (int x = 22; x > 17; --x)
-    leaf.patches[0].triangles.push_back({find(1, x, 12.5), find(1, x - 1, 12.5), apex});
+    leaf.patches[0].triangles.push_back(
+        {pointAt(cloud, 1, x, 12.5), pointAt(cloud, 1, x - 1, 12.5), apex});
 
   const SewingResult result = sewFragment(cloud, tree, {leaf});
   const MeshReport r = validate(cloud, result.soup);
@@ -240,19 +243,13 @@ TEST(Sewing, AWideStripOverWhereOneSliceHasBoneIsKept) {
     for (const std::vector<Vec2>& c : test::marchingSquares(40, 20, bar(k < 2 ? 0 : 3)))
       loops.push_back({k, c});
   const PointCloud cloud = test::makeStackCloud(loops, {1, 1, 1});
-  const auto find = [&](int slice, double x, double y) {
-    for (PointId v = 0; v < cloud.size(); ++v)
-      if (cloud[v].slice == slice && (cloud[v].grid - Vec2(x, y)).norm() < 1e-9) return v;
-    ADD_FAILURE() << "no point at " << x << ", " << y << " on slice " << slice;
-    return PointId{0};
-  };
   LeafPatches leaf;
   const TetraTree tree = TetraTree::build(cloud);
   leaf.leaf = tree.leaves().front();
   leaf.patches.resize(1);
   for (int x = 22; x > 17; --x) {  // both top sides run towards -x (counter-clockwise)
-    const PointId a = find(1, x, 12.5), aNext = find(1, x - 1, 12.5);
-    const PointId b = find(2, x, 15.5), bNext = find(2, x - 1, 15.5);
+    const PointId a = pointAt(cloud, 1, x, 12.5), aNext = pointAt(cloud, 1, x - 1, 12.5);
+    const PointId b = pointAt(cloud, 2, x, 15.5), bNext = pointAt(cloud, 2, x - 1, 15.5);
     leaf.patches[0].triangles.push_back({a, aNext, b});
     leaf.patches[0].triangles.push_back({bNext, b, aNext});
   }
