@@ -450,9 +450,14 @@ Eigen::AlignedBox3d Sewer::boxOf(const Triangle& t) const {
 
 std::size_t Sewer::crossingsWithSlab(const std::vector<Triangle>& tris, int k, bool withPending,
                                      bool firstOnly) const {
+  // Each box once: the pairs among the fill's own triangles and the pending ones reuse them.
+  std::vector<Eigen::AlignedBox3d> boxes, pendingBoxes;
+  boxes.reserve(tris.size());
   Eigen::AlignedBox3d reach;
-  for (const Triangle& t : tris) reach.extend(boxOf(t));
+  for (const Triangle& t : tris) reach.extend(boxes.emplace_back(boxOf(t)));
   const std::vector<BoxGrid::Item> near = nearInSlab(reach, k);
+  if (withPending && pending_)
+    for (const Triangle& tp : *pending_) pendingBoxes.push_back(boxOf(tp));
   std::size_t n = 0;
   auto count = [&](const Triangle& t, const Eigen::AlignedBox3d& bt, const Triangle& u,
                    const Eigen::AlignedBox3d& bu) {
@@ -460,14 +465,12 @@ std::size_t Sewer::crossingsWithSlab(const std::vector<Triangle>& tris, int k, b
     return firstOnly && n > 0;
   };
   for (std::size_t a = 0; a < tris.size(); ++a) {
-    const Eigen::AlignedBox3d ba = boxOf(tris[a]);
     for (const auto& [bu, u] : near)
-      if (count(tris[a], ba, result_.soup.triangles[u], bu)) return n;
+      if (count(tris[a], boxes[a], result_.soup.triangles[u], bu)) return n;
     for (std::size_t b = a + 1; b < tris.size(); ++b)
-      if (count(tris[a], ba, tris[b], boxOf(tris[b]))) return n;
-    if (withPending && pending_)
-      for (const Triangle& tp : *pending_)
-        if (count(tris[a], ba, tp, boxOf(tp))) return n;
+      if (count(tris[a], boxes[a], tris[b], boxes[b])) return n;
+    for (std::size_t p = 0; p < pendingBoxes.size(); ++p)
+      if (count(tris[a], boxes[a], (*pending_)[p], pendingBoxes[p])) return n;
   }
   return n;
 }
@@ -558,17 +561,17 @@ void Sewer::prunePatches() {
   }
 
   // Crossing pairs per slice pair: a sweep over the triangles' boxes along x.
-  std::vector<int> firstSlice(all.size());
+  std::vector<std::pair<int, int>> slices(all.size());  // each triangle's lowest, highest slice
   int minSlice = std::numeric_limits<int>::max(), maxSlice = std::numeric_limits<int>::min();
   for (std::size_t r = 0; r < all.size(); ++r) {
-    firstSlice[r] = sliceRange(cloud_, all[r]).first;
-    minSlice = std::min(minSlice, firstSlice[r]);
-    maxSlice = std::max(maxSlice, firstSlice[r]);
+    slices[r] = sliceRange(cloud_, all[r]);
+    minSlice = std::min(minSlice, slices[r].first);
+    maxSlice = std::max(maxSlice, slices[r].first);
   }
   std::vector<std::vector<std::size_t>> perSlab(
       all.empty() ? 0 : static_cast<std::size_t>(maxSlice - minSlice) + 1);
   for (std::size_t r = 0; r < all.size(); ++r)
-    perSlab[static_cast<std::size_t>(firstSlice[r] - minSlice)].push_back(r);
+    perSlab[static_cast<std::size_t>(slices[r].first - minSlice)].push_back(r);
   std::vector<Eigen::AlignedBox3d> boxes(all.size());
   for (std::size_t r = 0; r < all.size(); ++r)
     for (PointId v : all[r]) boxes[r].extend(positions_[v]);
@@ -589,8 +592,7 @@ void Sewer::prunePatches() {
   // thin bar to the far side of its own contour, or over a notch. Its far side is no surface.
   if (strategy_.strayPatches)
     for (std::size_t r = 0; r < all.size(); ++r)
-      if (!bad[r] && sliceRange(cloud_, all[r]).second == firstSlice[r] + 1 &&
-          strays(all[r], firstSlice[r]))
+      if (!bad[r] && slices[r].second == slices[r].first + 1 && strays(all[r], slices[r].first))
         bad[r] = 1;
 
   // Widen each set-aside region by its edge neighbours (same patch), so the re-tiling has
