@@ -23,8 +23,9 @@ bool inClosedTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c
 
 }  // namespace
 
-std::optional<std::vector<Triangle>> earClip(const PointCloud& cloud,
-                                             std::span<const PointId> loop) {
+std::optional<std::vector<Triangle>> earClip(
+    const PointCloud& cloud, std::span<const PointId> loop,
+    const std::function<bool(PointId, PointId)>& diagonalExists) {
   const std::size_t n = loop.size();
   if (n < 3) return std::nullopt;
   // The mm positions dropped onto the coordinate plane closest to the slice plane: the very
@@ -55,9 +56,13 @@ std::optional<std::vector<Triangle>> earClip(const PointCloud& cloud,
   auto isEar = [&](std::size_t i) {
     if (!convex(i)) return false;
     const std::size_t a = prev[i], c = next[i];
+    if (diagonalExists && next[c] != a && diagonalExists(loop[a], loop[c])) return false;
     // Only non-convex vertices can lie in an ear of a simple polygon.
+    // A second visit of a corner (a keyhole's bridge walked both ways) is that corner.
     for (std::size_t k = next[c]; k != a; k = next[k])
-      if (!convex(k) && inClosedTriangle(g(k), g(a), g(i), g(c), s)) return false;
+      if (!convex(k) && loop[k] != loop[a] && loop[k] != loop[i] && loop[k] != loop[c] &&
+          inClosedTriangle(g(k), g(a), g(i), g(c), s))
+        return false;
     return true;
   };
 

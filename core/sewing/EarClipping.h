@@ -6,6 +6,7 @@
 #include "core/geometry/PointCloud.h"
 #include "core/mesh/TriangleSoup.h"
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
@@ -18,8 +19,11 @@ namespace fm {
 /// (prev, ear, next) in loop order, so a loop counter-clockwise in (i, j) gives triangles facing
 /// +k in index space and a clockwise one triangles facing -k. Either orientation is accepted.
 /// An ear must be strictly convex and hold no other loop vertex inside or on its boundary.
+/// An ear whose cut (the diagonal from its previous to its next vertex) @p diagonalExists
+/// returns true for is not taken (a diagonal that already is an edge of the surface).
 /// @return n - 2 triangles, or nullopt when no ear can be found (a non-simple or zero-area loop)
-std::optional<std::vector<Triangle>> earClip(const PointCloud& cloud,
-                                             std::span<const PointId> loop);
+std::optional<std::vector<Triangle>> earClip(
+    const PointCloud& cloud, std::span<const PointId> loop,
+    const std::function<bool(PointId, PointId)>& diagonalExists = nullptr);
 
 }  // namespace fm

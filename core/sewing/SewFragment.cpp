@@ -1,6 +1,7 @@
 #include "core/sewing/SewFragment.h"
 
 #include "core/geometry/Error.h"
+#include "core/geometry/InclusionTest.h"
 #include "core/mesh/EdgeTable.h"
 #include "core/mesh/SelfIntersection.h"
 #include "core/mesh/TriangleIntersection.h"
@@ -131,6 +132,41 @@ bool segmentsMeet(const Vec2& p, const Vec2& q, const Vec2& c, const Vec2& d) {
     return x != p && x != q && (x - p).dot(q - p) > 0 && (x - q).dot(p - q) > 0;
   };
   return (o1 == 0 && within(c)) || (o2 == 0 && within(d));
+}
+
+/// Whether @p loop, dropped onto the slice plane (grid coordinates), is a simple polygon, or a
+/// weakly simple one whose only contacts are revisits of one point (a keyhole's bridge walked
+/// both ways): no two points at one place, no two edges meeting but at a shared point.
+bool projectionSimple(const PointCloud& cloud, std::span<const PointId> loop) {
+  const std::size_t n = loop.size();
+  if (n < 3) return false;
+  {
+    std::vector<std::tuple<double, double, PointId>> sorted;
+    sorted.reserve(n);
+    for (PointId v : loop) sorted.emplace_back(cloud[v].grid.x(), cloud[v].grid.y(), v);
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t i = 1; i < n; ++i)
+      if (std::get<0>(sorted[i]) == std::get<0>(sorted[i - 1]) &&
+          std::get<1>(sorted[i]) == std::get<1>(sorted[i - 1]) &&
+          std::get<2>(sorted[i]) != std::get<2>(sorted[i - 1]))
+        return false;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const PointId u0 = loop[i], u1 = loop[(i + 1) % n];
+    const Vec2 &a = cloud[u0].grid, &b = cloud[u1].grid;
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const PointId w0 = loop[j], w1 = loop[(j + 1) % n];
+      if (u0 == w0 || u0 == w1 || u1 == w0 || u1 == w1) continue;  // neighbours, revisits
+      const Vec2 &c = cloud[w0].grid, &d = cloud[w1].grid;
+      if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) ||
+          std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+          std::max(a.y(), b.y()) < std::min(c.y(), d.y()) ||
+          std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+        continue;
+      if (segmentsMeet(a, b, c, d) || segmentsMeet(c, d, a, b)) return false;
+    }
+  }
+  return true;
 }
 
 /// Whether @p p is inside @p polygon and not on its boundary (exact on grid coordinates).
@@ -346,6 +382,10 @@ class Sewer {
   bool fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                 std::vector<std::vector<PointId>>& polylines, bool& branched);
   void runFallback();
+  /// Joins @p hole (a loop inside @p loop's projection) to @p loop by the shortest bridge whose
+  /// projection meets no edge of @p loops, walked both ways; false when none of the closest is.
+  bool keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& hole,
+                   const std::vector<std::vector<PointId>>& loops) const;
   /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
   /// crossings and pinched vertices.
   bool repairRound(int round);
@@ -1201,9 +1241,54 @@ void Sewer::runFallback() {
       else
         ++result_.counts.openLoops;
     }
-  for (const std::vector<PointId>& loop : loops) {
-    bool planar = true;
-    for (PointId v : loop) planar = planar && cloud_[v].slice == cloud_[loop[0]].slice;
+  auto planarLoop = [&](const std::vector<PointId>& loop) {
+    for (PointId v : loop)
+      if (cloud_[v].slice != cloud_[loop[0]].slice) return false;
+    return true;
+  };
+  auto projected = [&](const std::vector<PointId>& loop) {
+    std::vector<Vec2> q;
+    q.reserve(loop.size());
+    for (PointId v : loop) q.push_back(cloud_[v].grid);
+    return q;
+  };
+  // A loop over several slices whose projection on the slice plane is a simple polygon is
+  // closed as a terrain over that polygon (ear clipping in projection): no two of its triangles
+  // overlap in projection, so none cross each other. That is the ceiling over a cavity of one
+  // slice that the next slice roofs, where the least-area triangulation below lays strips from
+  // side to side (the long-bone phantom's epiphysis). Bone islands in the cavity leave flat
+  // loops of the other orientation inside it: they are the terrain's holes, keyholed in (a
+  // bridge walked both ways that crosses no loop), not capped over it.
+  // When the terrain cannot be clipped, the loop and its islands are closed one by one as before.
+  const auto edgeExists = [this](PointId a, PointId b) { return exists(a, b); };
+  std::vector<std::size_t> islandOf(loops.size(), loops.size());  // the terrain it is a hole of
+  std::vector<std::vector<PointId>> keyholed(loops.size());       // a terrain with its holes joined
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    if (planarLoop(loops[i]) || !projectionSimple(cloud_, loops[i])) continue;
+    keyholed[i] = loops[i];
+    const double area = signedArea(projected(loops[i]));
+    for (std::size_t j = 0; j < loops.size(); ++j) {
+      if (j == i || islandOf[j] < loops.size() || !planarLoop(loops[j])) continue;
+      const std::vector<Vec2> hole = projected(loops[j]);
+      if (signedArea(hole) * area >= 0.0 || !projectionSimple(cloud_, loops[j]) ||
+          !strictlyInsideGrid(cloud_, hole[0], loops[i]))
+        continue;
+      if (keyholeInto(keyholed[i], loops[j], loops)) islandOf[j] = i;
+    }
+  }
+  std::vector<char> terrainAdded(loops.size(), 0);
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    if (keyholed[i].empty()) continue;
+    auto tiles = earClip(cloud_, keyholed[i], edgeExists);
+    if (!tiles || !guard_.tryAdd(*tiles)) continue;
+    terrainAdded[i] = 1;
+    ++result_.counts.fallbackLoops;
+    addStep(SewKind::Fallback, kRootNode, {-1, -1}, -1, *tiles, {keyholed[i]}, 0.0);
+  }
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    if (terrainAdded[i] || (islandOf[i] < loops.size() && terrainAdded[islandOf[i]])) continue;
+    const std::vector<PointId>& loop = loops[i];
+    const bool planar = planarLoop(loop);
     std::optional<std::vector<Triangle>> tiles;
     bool added = false;
     if (planar) {
@@ -1211,8 +1296,7 @@ void Sewer::runFallback() {
       added = tiles && guard_.tryAdd(*tiles);
     }
     if (!added && loop.size() <= options_.maxFallbackLoopVertices) {
-      tiles =
-          minAreaTriangulation(cloud_, loop, [this](PointId a, PointId b) { return exists(a, b); });
+      tiles = minAreaTriangulation(cloud_, loop, edgeExists);
       added = tiles && guard_.tryAdd(*tiles);
     }
     if (!added) {
@@ -1224,6 +1308,39 @@ void Sewer::runFallback() {
     addStep(SewKind::Fallback, kRootNode, {-1, -1}, planar ? cloud_[loop[0]].slice : -1, *tiles,
             {loop}, 0.0);
   }
+}
+
+bool Sewer::keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& hole,
+                        const std::vector<std::vector<PointId>>& loops) const {
+  // The shortest bridge from the hole to the loop whose projection meets no edge of any loop.
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t a = 0; a < loop.size(); ++a)
+    for (std::size_t b = 0; b < hole.size(); ++b)
+      pairs.emplace_back((cloud_[loop[a]].grid - cloud_[hole[b]].grid).squaredNorm(), a, b);
+  std::sort(pairs.begin(), pairs.end());
+  constexpr std::size_t kTried = 64;
+  for (std::size_t t = 0; t < std::min(kTried, pairs.size()); ++t) {
+    const auto [d, a, b] = pairs[t];
+    if (exists(loop[a], hole[b])) continue;  // an edge of the surface already
+    const Vec2 &p = cloud_[loop[a]].grid, &q = cloud_[hole[b]].grid;
+    bool clear = true;
+    auto check = [&](const std::vector<PointId>& l) {
+      for (std::size_t e = 0; e < l.size() && clear; ++e) {
+        const Vec2 &c = cloud_[l[e]].grid, &f = cloud_[l[(e + 1) % l.size()]].grid;
+        if (c == p || c == q || f == p || f == q) continue;  // edges at the bridge's ends
+        clear = !segmentsMeet(p, q, c, f) && !segmentsMeet(c, f, p, q);
+      }
+    };
+    check(loop);  // with the holes joined so far
+    for (const std::vector<PointId>& l : loops) check(l);
+    if (!clear) continue;
+    std::vector<PointId> inserted;
+    for (std::size_t j = 0; j <= hole.size(); ++j) inserted.push_back(hole[(b + j) % hole.size()]);
+    inserted.push_back(loop[a]);
+    loop.insert(loop.begin() + static_cast<long>(a) + 1, inserted.begin(), inserted.end());
+    return true;
+  }
+  return false;
 }
 
 void Sewer::dropTriangles(const std::vector<char>& drop) {

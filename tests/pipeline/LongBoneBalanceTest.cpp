@@ -1,5 +1,6 @@
 // Issue 3: on the long-bone phantom (its detail sits at the fragment ends), adaptive subdivision
 // keeps the leaves balanced. Prints min / median / max points per leaf for each fragment.
+// Issue 5: segmented from its noisy CT, every fragment is one closed piece.
 #include "core/imaging/GridConversion.h"
 #include "core/phantom/Phantom.h"
 #include "core/pipeline/Pipeline.h"
@@ -46,6 +47,37 @@ TEST(LongBonePhantom, AdaptiveLeavesStayBalanced) {
       }
     }
     EXPECT_GE(median * 10, options.tree.maxLeafPoints);
+  }
+}
+
+TEST(LongBonePhantom, SegmentedFromItsCtEachFragmentIsOneClosedPiece) {
+  // What `fragmesh-cli mesh phantom:longbone` meshes. The largest fragment's slice at the start
+  // of the epiphysis is a ring around a cavity that opens to the outside, with bone islands in
+  // it, under the full disk of the next slice: the cavity's ceiling is left to the fallback,
+  // whose least-area triangulation laid strips through the islands (322 crossing pairs, three
+  // pieces). The ceiling is now ear-clipped in projection with the islands as holes.
+  PhantomOptions o;
+  o.kind = PhantomKind::LongBone;
+  const Phantom longBone = makePhantom(o);
+  Study study;
+  study.ct = toItkImage(longBone.ct);
+  Pipeline pipeline;
+  pipeline.setStudy(study);
+  pipeline.run();
+  ASSERT_FALSE(pipeline.pieces().empty());
+  for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
+    const FragmentMesher& piece = *pipeline.pieces()[i];
+    const MeshReport& r = piece.report();
+    std::printf(
+        "longbone piece %zu (label %d): %zu points, %zu vertices, %zu components, %zu "
+        "crossing pairs\n",
+        i, piece.contours().label, piece.cloud().size(), r.vertices, r.components,
+        r.selfIntersections);
+    EXPECT_TRUE(r.closed);
+    EXPECT_TRUE(r.manifold);
+    EXPECT_TRUE(r.outward);
+    EXPECT_EQ(1u, r.components);
+    EXPECT_EQ(0u, r.verticesOffContours);
   }
 }
 
