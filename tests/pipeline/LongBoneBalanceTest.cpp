@@ -13,18 +13,29 @@
 namespace fm {
 namespace {
 
-TEST(LongBonePhantom, AdaptiveLeavesStayBalanced) {
-  PhantomOptions o;
-  o.kind = PhantomKind::LongBone;
-  const Phantom phantom = makePhantom(o);
+/// The pipeline run on the long-bone phantom's CT, on its true labels or (@p truth false)
+/// segmenting the CT.
+void runOnLongBone(Pipeline& pipeline, const Phantom& phantom, bool truth,
+                   const PipelineOptions& options) {
   Study study;
   study.ct = toItkImage(phantom.ct);
-  Pipeline pipeline;
-  pipeline.setStudy(study, toItkImage(phantom.truth));
-  PipelineOptions options;
-  options.tree.maxLeafPoints = 400;  // small enough that every fragment is split adaptively
+  pipeline.setStudy(study, truth ? toItkImage(phantom.truth) : nullptr);
   pipeline.setOptions(options);
   pipeline.run();
+}
+
+Phantom longBonePhantom() {
+  PhantomOptions o;
+  o.kind = PhantomKind::LongBone;
+  return makePhantom(o);
+}
+
+TEST(LongBonePhantom, AdaptiveLeavesStayBalanced) {
+  const Phantom phantom = longBonePhantom();
+  PipelineOptions options;
+  options.tree.maxLeafPoints = 400;  // small enough that every fragment is split adaptively
+  Pipeline pipeline;
+  runOnLongBone(pipeline, phantom, true, options);
   ASSERT_EQ(pipeline.pieces().size(), phantom.fragments.size());
   for (const auto& piece : pipeline.pieces()) {
     const TetraTree& tree = piece->tree();
@@ -56,14 +67,8 @@ TEST(LongBonePhantom, SegmentedFromItsCtEachFragmentIsOneClosedPiece) {
   // it, under the full disk of the next slice: the cavity's ceiling is left to the fallback,
   // whose least-area triangulation laid strips through the islands (322 crossing pairs, three
   // pieces). The ceiling is now ear-clipped in projection with the islands as holes.
-  PhantomOptions o;
-  o.kind = PhantomKind::LongBone;
-  const Phantom longBone = makePhantom(o);
-  Study study;
-  study.ct = toItkImage(longBone.ct);
   Pipeline pipeline;
-  pipeline.setStudy(study);
-  pipeline.run();
+  runOnLongBone(pipeline, longBonePhantom(), false, {});
   ASSERT_FALSE(pipeline.pieces().empty());
   for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
     const FragmentMesher& piece = *pipeline.pieces()[i];
