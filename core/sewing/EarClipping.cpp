@@ -25,7 +25,7 @@ bool inClosedTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c
 
 std::optional<std::vector<Triangle>> earClip(
     const PointCloud& cloud, std::span<const PointId> loop,
-    const std::function<bool(PointId, PointId)>& diagonalExists) {
+    const std::function<bool(PointId, PointId)>& diagonalExists, EarClipPlane plane) {
   const std::size_t n = loop.size();
   if (n < 3) return std::nullopt;
   // The mm positions dropped onto the coordinate plane closest to the slice plane: the very
@@ -39,7 +39,8 @@ std::optional<std::vector<Triangle>> earClip(
   q.reserve(n);
   for (PointId v : loop) {
     const Vec3& p = cloud[v].position;
-    q.emplace_back(p[(axis + 1) % 3], p[(axis + 2) % 3]);
+    q.push_back(plane == EarClipPlane::Grid ? cloud[v].grid
+                                            : Vec2(p[(axis + 1) % 3], p[(axis + 2) % 3]));
   }
   const double a2 = signedArea2(q);
   if (a2 == 0.0) return std::nullopt;
@@ -56,7 +57,7 @@ std::optional<std::vector<Triangle>> earClip(
   auto isEar = [&](std::size_t i) {
     if (!convex(i)) return false;
     const std::size_t a = prev[i], c = next[i];
-    if (diagonalExists && next[c] != a && diagonalExists(loop[a], loop[c])) return false;
+    if (diagonalExists && diagonalExists(loop[a], loop[c])) return false;
     // Only non-convex vertices can lie in an ear of a simple polygon.
     // A second visit of a corner (a keyhole's bridge walked both ways) is that corner.
     for (std::size_t k = next[c]; k != a; k = next[k])

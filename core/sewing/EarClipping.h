@@ -20,10 +20,16 @@ namespace fm {
 /// +k in index space and a clockwise one triangles facing -k. Either orientation is accepted.
 /// An ear must be strictly convex and hold no other loop vertex inside or on its boundary.
 /// An ear whose cut (the diagonal from its previous to its next vertex) @p diagonalExists
-/// returns true for is not taken (a diagonal that already is an edge of the surface).
+/// returns true for is not taken (a diagonal that already is an edge of the surface). A point
+/// the loop visits twice (a keyhole's bridge walked both ways) is that corner, not inside an ear.
+/// @p plane Grid clips the grid coordinates (i, j) instead: for a loop over two slices (a
+/// terrain), the projection along the slice axis, in which slices do not shift against each
+/// other whatever the frame's directions.
 /// @return n - 2 triangles, or nullopt when no ear can be found (a non-simple or zero-area loop)
+enum class EarClipPlane { NearestAxis, Grid };
 std::optional<std::vector<Triangle>> earClip(
     const PointCloud& cloud, std::span<const PointId> loop,
-    const std::function<bool(PointId, PointId)>& diagonalExists = nullptr);
+    const std::function<bool(PointId, PointId)>& diagonalExists = nullptr,
+    EarClipPlane plane = EarClipPlane::NearestAxis);
 
 }  // namespace fm

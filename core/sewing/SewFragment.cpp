@@ -382,10 +382,12 @@ class Sewer {
   bool fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                 std::vector<std::vector<PointId>>& polylines, bool& branched);
   void runFallback();
-  /// Joins @p hole (a loop inside @p loop's projection) to @p loop by the shortest bridge whose
-  /// projection meets no edge of @p loops, walked both ways; false when none of the closest is.
+  /// Joins @p hole (a loop inside @p loop's projection, of the other orientation) to @p loop by
+  /// the shortest bridge that leaves both into the region between them and whose projection meets
+  /// no edge of @p loops, walked both ways; false when none of the closest is. @p sign: +1 when
+  /// @p loop is counter-clockwise in grid coordinates, -1 when clockwise.
   bool keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& hole,
-                   const std::vector<std::vector<PointId>>& loops) const;
+                   const std::vector<std::vector<PointId>>& loops, int sign) const;
   /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
   /// crossings and pinched vertices.
   bool repairRound(int round);
@@ -1241,54 +1243,71 @@ void Sewer::runFallback() {
       else
         ++result_.counts.openLoops;
     }
-  auto planarLoop = [&](const std::vector<PointId>& loop) {
-    for (PointId v : loop)
-      if (cloud_[v].slice != cloud_[loop[0]].slice) return false;
-    return true;
+  // A loop over two neighbouring slices whose projection on the slice plane is a simple polygon
+  // is closed as a terrain over that polygon (ear clipping in grid projection): no two of its
+  // triangles overlap in projection, so none cross each other. That is the ceiling over a cavity
+  // of one slice that the next slice roofs, where the least-area triangulation below lays strips
+  // from side to side (the long-bone phantom's epiphysis). Bone islands in the cavity leave flat
+  // loops of the other orientation inside it, on one of its two slices: they are the terrain's
+  // holes, keyholed in (a bridge walked both ways that crosses no loop), not capped under it.
+  // A terrain that cannot join every island inside it, be clipped, or pass the guard is not
+  // used: the loop and its islands are closed one by one as below.
+  struct Shape {
+    int lo = 0, hi = 0;  // slice range
+    double area = 0.0;   // signed, grid units
+    bool simple = false;
   };
-  auto projected = [&](const std::vector<PointId>& loop) {
-    std::vector<Vec2> q;
-    q.reserve(loop.size());
-    for (PointId v : loop) q.push_back(cloud_[v].grid);
-    return q;
-  };
-  // A loop over several slices whose projection on the slice plane is a simple polygon is
-  // closed as a terrain over that polygon (ear clipping in projection): no two of its triangles
-  // overlap in projection, so none cross each other. That is the ceiling over a cavity of one
-  // slice that the next slice roofs, where the least-area triangulation below lays strips from
-  // side to side (the long-bone phantom's epiphysis). Bone islands in the cavity leave flat
-  // loops of the other orientation inside it: they are the terrain's holes, keyholed in (a
-  // bridge walked both ways that crosses no loop), not capped over it.
-  // When the terrain cannot be clipped, the loop and its islands are closed one by one as before.
-  const auto edgeExists = [this](PointId a, PointId b) { return exists(a, b); };
-  std::vector<std::size_t> islandOf(loops.size(), loops.size());  // the terrain it is a hole of
-  std::vector<std::vector<PointId>> keyholed(loops.size());       // a terrain with its holes joined
+  std::vector<Shape> shapes(loops.size());
   for (std::size_t i = 0; i < loops.size(); ++i) {
-    if (planarLoop(loops[i]) || !projectionSimple(cloud_, loops[i])) continue;
+    Shape& sh = shapes[i];
+    sh.lo = sh.hi = cloud_[loops[i][0]].slice;
+    std::vector<Vec2> q;
+    q.reserve(loops[i].size());
+    for (PointId v : loops[i]) {
+      sh.lo = std::min(sh.lo, cloud_[v].slice);
+      sh.hi = std::max(sh.hi, cloud_[v].slice);
+      q.push_back(cloud_[v].grid);
+    }
+    sh.area = signedArea(q);
+    sh.simple = sh.hi - sh.lo <= 1 && projectionSimple(cloud_, loops[i]);
+  }
+  const auto edgeExists = [this](PointId a, PointId b) { return exists(a, b); };
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> islandOf(loops.size(), kNone);    // the terrain it is a hole of
+  std::vector<std::vector<PointId>> keyholed(loops.size());  // a terrain with its holes joined
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    const Shape& t = shapes[i];
+    if (t.hi != t.lo + 1 || !t.simple || loops[i].size() > 4 * options_.maxFallbackLoopVertices)
+      continue;
     keyholed[i] = loops[i];
-    const double area = signedArea(projected(loops[i]));
-    for (std::size_t j = 0; j < loops.size(); ++j) {
-      if (j == i || islandOf[j] < loops.size() || !planarLoop(loops[j])) continue;
-      const std::vector<Vec2> hole = projected(loops[j]);
-      if (signedArea(hole) * area >= 0.0 || !projectionSimple(cloud_, loops[j]) ||
-          !strictlyInsideGrid(cloud_, hole[0], loops[i]))
+    for (std::size_t j = 0; j < loops.size() && !keyholed[i].empty(); ++j) {
+      const Shape& h = shapes[j];
+      if (j == i || islandOf[j] != kNone || h.lo != h.hi || (h.lo != t.lo && h.lo != t.hi) ||
+          h.area * t.area >= 0.0 || !h.simple ||
+          !strictlyInsideGrid(cloud_, cloud_[loops[j][0]].grid, loops[i]))
         continue;
-      if (keyholeInto(keyholed[i], loops[j], loops)) islandOf[j] = i;
+      if (keyholeInto(keyholed[i], loops[j], loops, t.area > 0 ? 1 : -1)) {
+        islandOf[j] = i;
+      } else {
+        keyholed[i].clear();  // an island it cannot hold
+        for (std::size_t& of : islandOf)
+          if (of == i) of = kNone;
+      }
     }
   }
   std::vector<char> terrainAdded(loops.size(), 0);
   for (std::size_t i = 0; i < loops.size(); ++i) {
     if (keyholed[i].empty()) continue;
-    auto tiles = earClip(cloud_, keyholed[i], edgeExists);
+    auto tiles = earClip(cloud_, keyholed[i], edgeExists, EarClipPlane::Grid);
     if (!tiles || !guard_.tryAdd(*tiles)) continue;
     terrainAdded[i] = 1;
     ++result_.counts.fallbackLoops;
     addStep(SewKind::Fallback, kRootNode, {-1, -1}, -1, *tiles, {keyholed[i]}, 0.0);
   }
   for (std::size_t i = 0; i < loops.size(); ++i) {
-    if (terrainAdded[i] || (islandOf[i] < loops.size() && terrainAdded[islandOf[i]])) continue;
+    if (terrainAdded[i] || (islandOf[i] != kNone && terrainAdded[islandOf[i]])) continue;
     const std::vector<PointId>& loop = loops[i];
-    const bool planar = planarLoop(loop);
+    const bool planar = shapes[i].lo == shapes[i].hi;
     std::optional<std::vector<Triangle>> tiles;
     bool added = false;
     if (planar) {
@@ -1311,18 +1330,31 @@ void Sewer::runFallback() {
 }
 
 bool Sewer::keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& hole,
-                        const std::vector<std::vector<PointId>>& loops) const {
-  // The shortest bridge from the hole to the loop whose projection meets no edge of any loop.
+                        const std::vector<std::vector<PointId>>& loops, int sign) const {
+  // Whether direction @p to from point @p at (with neighbours @p before, @p after along a
+  // boundary that has the region on its left for sign +1) points into the region.
+  auto intoRegion = [sign](const Vec2& before, const Vec2& at, const Vec2& after, const Vec2& to) {
+    const bool convex = sign * orient(before, at, after) > 0;
+    const bool left1 = sign * orient(before, at, to) > 0, left2 = sign * orient(at, after, to) > 0;
+    return convex ? left1 && left2 : left1 || left2;
+  };
+  // The shortest bridges from the hole to the loop: the first that leaves both into the region
+  // between them and whose projection meets no edge of any loop.
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  pairs.reserve(loop.size() * hole.size());
   for (std::size_t a = 0; a < loop.size(); ++a)
     for (std::size_t b = 0; b < hole.size(); ++b)
       pairs.emplace_back((cloud_[loop[a]].grid - cloud_[hole[b]].grid).squaredNorm(), a, b);
-  std::sort(pairs.begin(), pairs.end());
-  constexpr std::size_t kTried = 64;
-  for (std::size_t t = 0; t < std::min(kTried, pairs.size()); ++t) {
+  const std::size_t tried = std::min<std::size_t>(64, pairs.size());
+  std::partial_sort(pairs.begin(), pairs.begin() + static_cast<long>(tried), pairs.end());
+  const std::size_t n = loop.size(), m = hole.size();
+  for (std::size_t t = 0; t < tried; ++t) {
     const auto [d, a, b] = pairs[t];
     if (exists(loop[a], hole[b])) continue;  // an edge of the surface already
     const Vec2 &p = cloud_[loop[a]].grid, &q = cloud_[hole[b]].grid;
+    if (!intoRegion(cloud_[loop[(a + n - 1) % n]].grid, p, cloud_[loop[(a + 1) % n]].grid, q) ||
+        !intoRegion(cloud_[hole[(b + m - 1) % m]].grid, q, cloud_[hole[(b + 1) % m]].grid, p))
+      continue;
     bool clear = true;
     auto check = [&](const std::vector<PointId>& l) {
       for (std::size_t e = 0; e < l.size() && clear; ++e) {
@@ -1335,7 +1367,7 @@ bool Sewer::keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& 
     for (const std::vector<PointId>& l : loops) check(l);
     if (!clear) continue;
     std::vector<PointId> inserted;
-    for (std::size_t j = 0; j <= hole.size(); ++j) inserted.push_back(hole[(b + j) % hole.size()]);
+    for (std::size_t j = 0; j <= m; ++j) inserted.push_back(hole[(b + j) % m]);
     inserted.push_back(loop[a]);
     loop.insert(loop.begin() + static_cast<long>(a) + 1, inserted.begin(), inserted.end());
     return true;

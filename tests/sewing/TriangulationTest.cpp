@@ -67,6 +67,41 @@ TEST(EarClip, ConcaveCShapeIsTiledWithoutOverlap) {
   }
 }
 
+TEST(EarClip, AKeyholedHoleIsLeftOpen) {
+  // The 4 x 4 square (ids 0..7) with a 1 x 1 hole (ids 8..11, counter-clockwise) joined by a
+  // bridge from (0, 2) to (1.5, 1.5) walked both ways: the hole clockwise between two visits of
+  // each bridge end. 14 corners: 12 triangles covering 16 - 1 mm^2, none over the hole.
+  const PointCloud cloud =
+      test::makeStackCloud({{0, {{0, 0}, {2, 0}, {4, 0}, {4, 2}, {4, 4}, {2, 4}, {0, 4}, {0, 2}}},
+                            {0, {{1.5, 1.5}, {2.5, 1.5}, {2.5, 2.5}, {1.5, 2.5}}}},
+                           {1, 1, 1});
+  const std::vector<PointId> loop{0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 10, 9, 8, 7};
+  const auto tris = earClip(cloud, loop);
+  ASSERT_TRUE(tris);
+  EXPECT_EQ(12u, tris->size());
+  EXPECT_DOUBLE_EQ(15.0, signedAreaZ(cloud, *tris));
+  for (const Triangle& t : *tris) {
+    const Vec3 c = (cloud[t[0]].position + cloud[t[1]].position + cloud[t[2]].position) / 3;
+    EXPECT_FALSE(c.x() > 1.5 && c.x() < 2.5 && c.y() > 1.5 && c.y() < 2.5);
+  }
+}
+
+TEST(EarClip, ACutThatIsAlreadyAnEdgeIsNotTaken) {
+  const PointCloud cloud = oneLoop({{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+  const auto forbid = [](PointId x, PointId y) {
+    return [x, y](PointId a, PointId b) { return (a == x && b == y) || (a == y && b == x); };
+  };
+  const auto tris = earClip(cloud, ids(4), forbid(1, 3));
+  ASSERT_TRUE(tris);
+  ASSERT_EQ(2u, tris->size());
+  for (const Triangle& t : *tris) {
+    EXPECT_TRUE(std::find(t.begin(), t.end(), PointId{0}) != t.end() &&
+                std::find(t.begin(), t.end(), PointId{2}) != t.end())
+        << "the other diagonal, 0-2, is the one left";
+  }
+  EXPECT_FALSE(earClip(cloud, ids(4), [](PointId, PointId) { return true; }));
+}
+
 TEST(EarClip, RefusesZeroArea) {
   const PointCloud cloud = oneLoop({{0, 0}, {1, 0}, {2, 0}});
   EXPECT_FALSE(earClip(cloud, ids(3)));
