@@ -25,26 +25,27 @@ bool inClosedTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c
 
 std::optional<std::vector<Triangle>> earClip(
     const PointCloud& cloud, std::span<const PointId> loop,
-    const std::function<bool(PointId, PointId)>& diagonalExists, EarClipPlane plane) {
+    const std::function<bool(PointId, PointId)>& diagonalExists) {
   const std::size_t n = loop.size();
   if (n < 3) return std::nullopt;
-  // The mm positions dropped onto the coordinate plane closest to the slice plane: the very
-  // numbers the self-intersection validator tests, so a sliver ear between nearly collinear
-  // points can never overlap its neighbour there (on an axis-aligned grid the slice plane is
-  // exactly such a plane).
+  // Grid coordinates: exact for contour points on the lattice, so a straight run is seen as
+  // collinear (see the header). An ear must also be strictly convex in the mm positions dropped
+  // onto the coordinate plane nearest the slice plane, the numbers the validators test: points
+  // off the lattice (analytic contours) are rounded differently in the two.
   const Vec3 normal = cloud.frame.sliceNormal().cwiseAbs();
   int axis = 0;
   normal.maxCoeff(&axis);
-  std::vector<Vec2> q;
+  std::vector<Vec2> q, mm;
   q.reserve(n);
+  mm.reserve(n);
   for (PointId v : loop) {
+    q.push_back(cloud[v].grid);
     const Vec3& p = cloud[v].position;
-    q.push_back(plane == EarClipPlane::Grid ? cloud[v].grid
-                                            : Vec2(p[(axis + 1) % 3], p[(axis + 2) % 3]));
+    mm.emplace_back(p[(axis + 1) % 3], p[(axis + 2) % 3]);
   }
-  const double a2 = signedArea2(q);
-  if (a2 == 0.0) return std::nullopt;
-  const int s = a2 > 0 ? 1 : -1;
+  const double a2 = signedArea2(q), m2 = signedArea2(mm);
+  if (a2 == 0.0 || m2 == 0.0) return std::nullopt;
+  const int s = a2 > 0 ? 1 : -1, sm = m2 > 0 ? 1 : -1;
 
   // Doubly linked ring over loop positions.
   std::vector<std::size_t> prev(n), next(n);
@@ -53,7 +54,10 @@ std::optional<std::vector<Triangle>> earClip(
     next[i] = (i + 1) % n;
   }
   auto g = [&](std::size_t i) -> const Vec2& { return q[i]; };
-  auto convex = [&](std::size_t i) { return orient2d(g(prev[i]), g(i), g(next[i])) == s; };
+  auto convexAt = [&](std::size_t a, std::size_t i, std::size_t c) {
+    return orient2d(q[a], q[i], q[c]) == s && orient2d(mm[a], mm[i], mm[c]) == sm;
+  };
+  auto convex = [&](std::size_t i) { return convexAt(prev[i], i, next[i]); };
   auto isEar = [&](std::size_t i) {
     if (!convex(i)) return false;
     const std::size_t a = prev[i], c = next[i];
@@ -83,7 +87,7 @@ std::optional<std::vector<Triangle>> earClip(
       if (++sinceEar > remaining) return std::nullopt;
     }
   }
-  if (orient2d(g(prev[i]), g(i), g(next[i])) != s) return std::nullopt;
+  if (!convexAt(prev[i], i, next[i])) return std::nullopt;
   out.push_back({loop[prev[i]], loop[i], loop[next[i]]});
   return out;
 }

@@ -16,6 +16,14 @@ std::optional<std::vector<Triangle>> minAreaTriangulation(
   if (n < 3) return std::nullopt;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   auto p = [&](std::size_t i) -> const Vec3& { return cloud[loop[i]].position; };
+  // Three points of one slice are tested in grid coordinates, exact for contour points: in mm a
+  // non-dyadic spacing leaves a straight run nearly collinear, and a sliver over it flips when
+  // binary STL rounds the coordinates to float (see EarClipping.h).
+  auto flat = [&](std::size_t i, std::size_t k, std::size_t j) {
+    const ContourPoint &a = cloud[loop[i]], &b = cloud[loop[k]], &c = cloud[loop[j]];
+    return (a.slice == b.slice && b.slice == c.slice && orient2d(a.grid, b.grid, c.grid) == 0) ||
+           collinear(p(i), p(k), p(j));
+  };
   // usable[i][j]: the chord (i, j) may be an edge: a loop edge, or a diagonal not in the mesh.
   std::vector<std::uint8_t> usable(n * n, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -32,7 +40,7 @@ std::optional<std::vector<Triangle>> minAreaTriangulation(
       if (!usable[i * n + j]) continue;
       for (std::size_t k = i + 1; k < j; ++k) {
         const double c = cost[i * n + k] + cost[k * n + j];
-        if (c == kInf || collinear(p(i), p(k), p(j))) continue;
+        if (c == kInf || flat(i, k, j)) continue;
         const double t = c + 0.5 * (p(k) - p(i)).cross(p(j) - p(i)).norm();
         if (t < cost[i * n + j]) {
           cost[i * n + j] = t;

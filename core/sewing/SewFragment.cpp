@@ -1298,7 +1298,7 @@ void Sewer::runFallback() {
   std::vector<char> terrainAdded(loops.size(), 0);
   for (std::size_t i = 0; i < loops.size(); ++i) {
     if (keyholed[i].empty()) continue;
-    auto tiles = earClip(cloud_, keyholed[i], edgeExists, EarClipPlane::Grid);
+    auto tiles = earClip(cloud_, keyholed[i], edgeExists);
     if (!tiles || !guard_.tryAdd(*tiles)) continue;
     terrainAdded[i] = 1;
     ++result_.counts.fallbackLoops;

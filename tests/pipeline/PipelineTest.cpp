@@ -1,6 +1,8 @@
 #include "core/pipeline/Pipeline.h"
 
 #include "core/imaging/GridConversion.h"
+#include "core/mesh/SelfIntersection.h"
+#include "core/mesh/Validate.h"
 #include "core/phantom/Phantom.h"
 
 #include <gtest/gtest.h>
@@ -37,6 +39,28 @@ TEST(Pipeline, PatellaGivesOneValidClosedMesh) {
   EXPECT_EQ(r.verticesOffContours, 0u);
   EXPECT_EQ(r.vertices, m.cloud().size()) << "every contour point is a mesh vertex";
   EXPECT_TRUE(r.valid());
+}
+
+TEST(Pipeline, ThePatellaStaysValidInTheFloatsBinaryStlStores) {
+  // The CLI's default phantom (0.7 mm pixels: not a binary fraction of a millimetre). Binary STL
+  // stores float coordinates; a flat triangle over three points of a straight contour run is
+  // nearly collinear in double and came out exactly collinear or flipped in float, and the
+  // independent CGAL check counted 12 crossing pairs on the exported file. With the positions
+  // rounded as the STL writer rounds them, no triangle is degenerate and none cross.
+  Study study;
+  study.ct = toItkImage(makePhantom(PhantomOptions{}).ct);
+  Pipeline p;
+  p.setStudy(study);
+  p.run();
+  ASSERT_EQ(p.pieces().size(), 1u);
+  const FragmentMesher& m = *p.pieces().front();
+  ASSERT_TRUE(m.report().valid());
+  std::vector<Vec3> rounded;
+  for (const Vec3& q : positionsOf(m.cloud()))
+    rounded.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()),
+                         static_cast<float>(q.z()));
+  EXPECT_EQ(0u, countDegenerateTriangles(rounded, m.sewing().soup.triangles));
+  EXPECT_EQ(0u, selfIntersectingPairs(rounded, m.sewing().soup.triangles).size());
 }
 
 TEST(Pipeline, AChangedOptionRerunsOnlyTheStagesAfterIt) {
