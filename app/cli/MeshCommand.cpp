@@ -117,6 +117,7 @@ void runMesh(const MeshFlags& flags) {
     json pj = {{"label", m.contours().label},
                {"piece", m.contours().piece},
                {"voxels", m.contours().voxels},
+               {"slot_voxels_filled", m.contours().slotVoxelsFilled},
                {"contour_points", m.cloud().size()},
                {"vertices", r.vertices},
                {"triangles", r.triangles},

@@ -41,9 +41,10 @@ struct FragmentContours {
   int label = 0;            ///< the fragment's label in the label map
   int piece = 0;            ///< 0 for the largest connected component of the label, then 1, ...
   std::int64_t voxels = 0;  ///< voxels of the piece
-  GridFrame frame;          ///< the volume's grid, to map contours between index and mm
-  std::vector<Contour> contours;  ///< outer contours, sorted by slice
-  std::vector<Contour> inner;     ///< contours removed as inner (kept for display only)
+  std::int64_t slotVoxelsFilled = 0;  ///< voxels of one-slice slots filled before contouring
+  GridFrame frame;                    ///< the volume's grid, to map contours between index and mm
+  std::vector<Contour> contours;      ///< outer contours, sorted by slice
+  std::vector<Contour> inner;         ///< contours removed as inner (kept for display only)
 
   std::size_t pointCount() const {
     std::size_t n = 0;

@@ -2,6 +2,7 @@
 
 #include "core/geometry/InclusionTest.h"
 #include "core/geometry/Simplify.h"
+#include "core/imaging/Segmentation.h"
 
 #include <itkContourExtractor2DImageFilter.h>
 #include <itkRelabelComponentImageFilter.h>
@@ -217,6 +218,58 @@ std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOption
 
 namespace {
 
+/// @p mask with the one-slice slots (ContourOptions::slotFillDepth) that hold one of @p seeds
+/// filled, or null when none does; @p filledVoxels counts the voxels filled. A slot is an
+/// 8-connected set of slot voxels of one slice; a seed holds it when the seed's 3 x 3
+/// neighbourhood on its slice meets it.
+MaskImage::Pointer fillSlots(const MaskImage& mask, int depth, std::span<const VoxelIndex> seeds,
+                             std::int64_t& filledVoxels) {
+  filledVoxels = 0;
+  const auto size = mask.GetLargestPossibleRegion().GetSize();
+  const long nx = long(size[0]), ny = long(size[1]), nz = long(size[2]), plane = nx * ny;
+  if (depth <= 0 || nz < 3 || seeds.empty()) return nullptr;
+  // Holes do not count as empty: only outer contours are meshed.
+  const MaskImage::Pointer holesFilled = fillHolesPerSlice(mask);
+  const std::uint8_t* f = holesFilled->GetBufferPointer();
+  const long r = depth - 1;
+  auto isSlot = [&](long i, long j, long k) {
+    if (k < 1 || k + 1 >= nz || i < r || j < r || i + r >= nx || j + r >= ny) return false;
+    const long at = k * plane + j * nx + i;
+    if (f[at]) return false;
+    for (long dj = -r; dj <= r; ++dj)
+      for (long di = -r; di <= r; ++di)
+        if (!f[at - plane + dj * nx + di] || !f[at + plane + dj * nx + di]) return false;
+    return true;
+  };
+  std::vector<char> taken(std::size_t(plane * nz), 0);
+  std::vector<VoxelIndex> stack;
+  for (const VoxelIndex& seed : seeds)
+    for (long dj = -1; dj <= 1; ++dj)
+      for (long di = -1; di <= 1; ++di) stack.push_back({seed[0] + di, seed[1] + dj, seed[2]});
+  std::vector<long> slots;
+  while (!stack.empty()) {
+    const auto [i, j, k] = stack.back();
+    stack.pop_back();
+    if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz) continue;
+    const long at = k * plane + j * nx + i;
+    if (taken[std::size_t(at)] || !isSlot(i, j, k)) continue;
+    taken[std::size_t(at)] = 1;
+    slots.push_back(at);
+    for (long dj = -1; dj <= 1; ++dj)
+      for (long di = -1; di <= 1; ++di)
+        if (di || dj) stack.push_back({i + di, j + dj, k});
+  }
+  if (slots.empty()) return nullptr;
+  auto out = MaskImage::New();
+  out->CopyInformation(&mask);
+  out->SetRegions(mask.GetLargestPossibleRegion());
+  out->Allocate();
+  std::copy_n(mask.GetBufferPointer(), plane * nz, out->GetBufferPointer());
+  for (long at : slots) out->GetBufferPointer()[at] = 1;
+  filledVoxels = std::int64_t(slots.size());
+  return out;
+}
+
 /// The outer and inner contours of one slice of a piece.
 struct SliceContours {
   std::vector<Contour> outer, inner;
@@ -252,13 +305,19 @@ SliceContours contoursOfSlice(const PieceMask& piece, std::size_t k, Slice& slic
 
 }  // namespace
 
-FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame,
-                                 const ContourOptions& options, int threads) {
+FragmentContours contoursOfPiece(const PieceMask& given, const GridFrame& frame,
+                                 const ContourOptions& options, int threads,
+                                 std::span<const VoxelIndex> slotSeeds) {
   FragmentContours fragment;
-  fragment.label = piece.label;
-  fragment.piece = piece.piece;
-  fragment.voxels = piece.voxels;
+  fragment.label = given.label;
+  fragment.piece = given.piece;
+  fragment.voxels = given.voxels;
   fragment.frame = frame;
+  PieceMask slotted = given;
+  if (auto mask =
+          fillSlots(*given.mask, options.slotFillDepth, slotSeeds, fragment.slotVoxelsFilled))
+    slotted.mask = mask;
+  const PieceMask& piece = slotted;
   const auto size = piece.mask->GetLargestPossibleRegion().GetSize();
   const std::size_t plane = size[0] * size[1];
   std::vector<std::size_t> slices;

@@ -5,6 +5,7 @@
 #include "core/imaging/ImageTypes.h"
 
 #include <array>
+#include <span>
 #include <vector>
 
 namespace fm {
@@ -16,6 +17,14 @@ struct ContourOptions {
   /// Pieces (connected components of one label) smaller than this many voxels are skipped:
   /// a few voxels of a label map's noise carry no surface worth meshing.
   std::int64_t minPieceVoxels = 8;
+  /// How deep a one-slice slot must be to be filled where a piece's mesh crosses itself (see
+  /// contoursOfPiece's slot seeds); 0 fills none. A slot voxel is empty on its slice (holes
+  /// filled) and bone on both neighbouring slices at every pixel within depth - 1 of it
+  /// (Chebyshev). A slot one slice thin has its floor and its ceiling in the same slice plane: a
+  /// surface whose vertices are the contour points cannot hold them apart where no contour of the
+  /// neighbouring slices is near, and its triangles there cross. Near those contours the walls
+  /// slope, and that rim of the slot stays.
+  int slotFillDepth = 2;
   /// Only these labels (empty = every label of the map).
   std::vector<int> labels;
 
@@ -38,11 +47,18 @@ struct PieceMask {
 /// than options.minPieceVoxels are skipped.
 std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOptions& options);
 
+/// A voxel of a piece's mask: its (i, j, k) index in PieceMask::mask.
+using VoxelIndex = std::array<long, 3>;
+
 /// The outer contours of one piece (see extractContours) in the label map's frame @p frame.
 /// Slices are contoured in parallel on @p threads threads (0 = every core, 1 = the calling
 /// thread only); the result does not depend on the thread count.
+/// The one-slice slots (ContourOptions::slotFillDepth) at @p slotSeeds are filled first: each
+/// is the 8-connected set of slot voxels of one slice within a voxel of a seed. The mask given
+/// is not changed; FragmentContours::slotVoxelsFilled counts them.
 FragmentContours contoursOfPiece(const PieceMask& piece, const GridFrame& frame,
-                                 const ContourOptions& options, int threads = 0);
+                                 const ContourOptions& options, int threads = 0,
+                                 std::span<const VoxelIndex> slotSeeds = {});
 
 /// Extracts, for each label and each of its connected pieces (labelPieces), the outer contours
 /// of every slice (k = constant) through the ITK marching-squares filter at level 0.5. Contours

@@ -39,6 +39,14 @@ const std::array kParameters = {
               Stage::Contours, K::Real, 0, 10, 0.05,
               [](const PipelineOptions& o) { return o.contours.simplifyToleranceMm; },
               [](PipelineOptions& o, double v) { o.contours.simplifyToleranceMm = v; }},
+    Parameter{"contours.slot_depth", "slot-depth", "Slot fill depth", "voxels",
+              "where a piece's mesh crosses itself over a slot one slice thin (empty on a slice, "
+              "bone on both neighbours), fill the slot where it lies at least this deep inside "
+              "both neighbours and mesh the piece again (its floor and ceiling share one plane); "
+              "0 = off",
+              Stage::Contours, K::Integer, 0, 100, 1,
+              [](const PipelineOptions& o) { return double(o.contours.slotFillDepth); },
+              [](PipelineOptions& o, double v) { o.contours.slotFillDepth = int(v); }},
     Parameter{"tree.max_depth", "tree-depth", "Tree depth", "levels",
               "deepest level of the tetra-tree (1 = the 8 root cones only)", Stage::Tree,
               K::Integer, 1, 13, 1,

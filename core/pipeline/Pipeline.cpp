@@ -1,9 +1,14 @@
 #include "core/pipeline/Pipeline.h"
 
+#include "core/mesh/SelfIntersection.h"
+#include "core/mesh/TriangleSoup.h"
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <mutex>
+#include <numeric>
 #include <set>
 #include <thread>
 
@@ -50,6 +55,7 @@ void Pipeline::extract() {
   pieces_.clear();
   problems_.clear();
   masks_.clear();
+  slotSeeds_.clear();
   contourSeconds_.clear();
   if (labelsGiven_) labelInfo_ = labelSizes(*labels_);
   if (labelInfo_.empty())
@@ -66,6 +72,7 @@ void Pipeline::extract() {
     }
     pieces_.push_back(std::make_unique<FragmentMesher>(std::move(f)));
     masks_.push_back(std::move(mask));
+    slotSeeds_.emplace_back();
     contourSeconds_.push_back(seconds);
   }
   if (pieces_.empty()) {
@@ -109,10 +116,11 @@ void Pipeline::run(const ProgressFn& progress, const std::atomic<bool>* cancel, 
   }
 
   // Pieces are independent: mesh them on all cores, largest first so the work balances.
-  std::vector<FragmentMesher*> order;
-  for (auto& p : pieces_) order.push_back(p.get());
-  std::stable_sort(order.begin(), order.end(),
-                   [](auto* a, auto* b) { return a->cloud().size() > b->cloud().size(); });
+  std::vector<std::size_t> order(pieces_.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return pieces_[a]->cloud().size() > pieces_[b]->cloud().size();
+  });
   const unsigned workers = std::max(
       1u, std::min<unsigned>(threads > 0 ? unsigned(threads) : std::thread::hardware_concurrency(),
                              unsigned(order.size())));
@@ -122,7 +130,8 @@ void Pipeline::run(const ProgressFn& progress, const std::atomic<bool>* cancel, 
   auto work = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < order.size();) {
       try {
-        order[i]->update(options_, cancel);
+        pieces_[order[i]]->update(options_, cancel);
+        fillSlotsAndRetry(order[i], cancel);
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -139,6 +148,45 @@ void Pipeline::run(const ProgressFn& progress, const std::atomic<bool>* cancel, 
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
   applied_ = options_;
+}
+
+void Pipeline::fillSlotsAndRetry(std::size_t i, const std::atomic<bool>* cancel) {
+  // A slot one slice thin, deep inside the bone of the slices above and below, has its floor
+  // and its ceiling in one slice plane; the sewing closes both there and they cross. The
+  // crossing triangles say where: the slots under their centroids, on their slices, are filled
+  // and the piece is meshed again. Only pieces that cross themselves are touched, so a valid
+  // mesh keeps the label map's every slot.
+  const FragmentMesher& mesher = *pieces_[i];
+  if (options_.contours.slotFillDepth <= 0 || mesher.report().selfIntersections == 0) return;
+  const PointCloud& cloud = mesher.cloud();
+  const TriangleSoup& soup = mesher.sewing().soup;
+  const PieceMask& mask = masks_[i];
+  std::vector<VoxelIndex> seeds = slotSeeds_[i];
+  const std::size_t before = seeds.size();
+  for (const auto& [a, b] : selfIntersectingPairs(positionsOf(cloud), soup.triangles))
+    for (std::size_t t : {a, b}) {
+      Vec2 centroid = Vec2::Zero();
+      for (PointId v : soup.triangles[t]) centroid += cloud[v].grid / 3.0;
+      for (PointId v : soup.triangles[t]) {
+        const VoxelIndex seed{std::lround(centroid.x()) - mask.offset[0],
+                              std::lround(centroid.y()) - mask.offset[1],
+                              cloud[v].slice - mask.offset[2]};
+        if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end()) seeds.push_back(seed);
+      }
+    }
+  if (seeds.size() == before) return;
+  FragmentContours contours =
+      contoursOfPiece(mask, gridFrameOf(*labels_), options_.contours, 1, seeds);
+  if (contours.slotVoxelsFilled <= mesher.contours().slotVoxelsFilled) return;
+  auto retry = std::make_unique<FragmentMesher>(std::move(contours));
+  retry->update(options_, cancel);
+  const MeshReport& was = mesher.report();
+  const MeshReport& now = retry->report();
+  if (std::pair{!now.valid(), now.selfIntersections} >=
+      std::pair{!was.valid(), was.selfIntersections})
+    return;
+  slotSeeds_[i] = std::move(seeds);
+  pieces_[i] = std::move(retry);
 }
 
 }  // namespace fm

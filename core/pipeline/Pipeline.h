@@ -61,6 +61,9 @@ class Pipeline {
  private:
   void segment();
   void extract();
+  /// When piece @p i's mesh crosses itself over one-slice slots (ContourOptions::slotFillDepth),
+  /// re-meshes it from contours with those slots filled, and keeps that if it is better.
+  void fillSlotsAndRetry(std::size_t i, const std::atomic<bool>* cancel);
 
   Study study_;
   bool labelsGiven_ = false;
@@ -69,6 +72,8 @@ class Pipeline {
   std::vector<std::unique_ptr<FragmentMesher>> pieces_;
   std::vector<PieceProblem> problems_;
   std::vector<PieceMask> masks_;
+  /// Per piece, the voxels whose slots were filled (kept, so a later retry adds to them).
+  std::vector<std::vector<VoxelIndex>> slotSeeds_;
   std::vector<double> contourSeconds_;
   PipelineOptions options_;
   PipelineOptions applied_;

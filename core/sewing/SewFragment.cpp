@@ -228,6 +228,10 @@ std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris)
 
 /// Past this many fillHole calls a job gives up (see Sewer::fillBudget_).
 constexpr std::size_t kFillBudget = 2000;
+/// Past this many exact crossing tests a job gives up (see Sewer::crossTests_). The pelves'
+/// and abdomen-ct's costliest jobs make under 7 million; the long-bone phantom's saddle in its
+/// slot slice made 360 million, over 2000 fills, for a tiling no better (December 2026).
+constexpr std::size_t kCrossTestBudget = 20'000'000;
 
 /// Stray area (Sewer::strayArea, grid units) above which a fan is re-filled with its lobe or bay
 /// capped: a region some voxels wide, where the fan stands a voxel or more from the true
@@ -431,6 +435,10 @@ class Sewer {
   /// Fills of one job may recurse through nested saddles, each trying several bridges: past
   /// this many fillHole calls a job gives up (its hole is left for the fallback).
   std::size_t fillBudget_ = 0;
+  /// Exact crossing tests (crosses()) made by the current job's fills: past kCrossTestBudget a
+  /// job gives up too. The fill count alone lets a saddle in a crowded slice pair retry wide
+  /// fills a thousand times.
+  mutable std::size_t crossTests_ = 0;
 
   const PointCloud& cloud_;
   const TetraTree& tree_;
@@ -518,6 +526,7 @@ std::size_t Sewer::crossingsWithSlab(const std::vector<Triangle>& tris, int k, b
 }
 
 bool Sewer::crosses(const Triangle& t, const Triangle& u) const {
+  ++crossTests_;
   Triangle a = t, b = u;
   std::sort(a.begin(), a.end());
   std::sort(b.begin(), b.end());
@@ -953,7 +962,7 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
 
 bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                      std::vector<std::vector<PointId>>& polylines, bool& branched) {
-  if (fillBudget_ == 0) return false;
+  if (fillBudget_ == 0 || crossTests_ > kCrossTestBudget) return false;
   --fillBudget_;
   if (fillDepth_ == 0) soupCrossings_.clear();
   struct Depth {
@@ -1146,6 +1155,7 @@ void Sewer::polishStrayFans() {
     bool branched = false;
     pending_ = &fill;
     fillBudget_ = kFillBudget;
+    crossTests_ = 0;
     const bool filled = fillHole(*loop, k, fill, polylines, branched);
     pending_ = nullptr;
     if (!filled || 2.0 * strayArea(fill, k) >= stray) {
@@ -1188,11 +1198,13 @@ void Sewer::runJob(const Job& job) {
     strict_ = true;
     pending_ = &tris;
     fillBudget_ = kFillBudget;
+    crossTests_ = 0;
     bool filled = fillHole(job.loop, job.slice, tris, polylines, branched);
     if (!filled) {
       // No crossing-free tiling: close the gap anyway (a hole is worse), and count it.
       strict_ = false;
       fillBudget_ = kFillBudget;
+      crossTests_ = 0;
       tris.clear();
       polylines.clear();
       filled = fillHole(job.loop, job.slice, tris, polylines, branched);

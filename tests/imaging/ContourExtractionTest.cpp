@@ -161,6 +161,67 @@ TEST(ContourExtraction, SimplificationKeepsASubsetOfThePoints) {
   for (const Vec2& g : kept) EXPECT_NE(std::find(full.begin(), full.end(), g), full.end());
 }
 
+/// A 7 x 7 square on slices 0 and 2; on slice 1 the same square with a slot cut in from its right
+/// side, three rows high, to one voxel from its left side (its mouth is column 7).
+std::vector<std::vector<std::string>> slottedBlock() {
+  const std::vector<std::string> full = {".........", ".1111111.", ".1111111.",
+                                         ".1111111.", ".1111111.", ".1111111.",
+                                         ".1111111.", ".1111111.", "........."};
+  std::vector<std::string> slot = full;
+  for (int j = 3; j <= 5; ++j) slot[j] = ".1.......";
+  return {full, slot, full};
+}
+
+double sliceArea(const FragmentContours& f, int slice) {
+  double area = 0;
+  for (const Contour& c : f.contours)
+    if (c.slice == slice) area += signedArea(c.grid);
+  return area;
+}
+
+/// The contours of the one piece of @p labels, with the slots at @p seeds filled.
+FragmentContours slotted(const LabelImage& labels, int depth, std::vector<VoxelIndex> seeds) {
+  ContourOptions options;
+  options.slotFillDepth = depth;
+  const std::vector<PieceMask> pieces = labelPieces(labels, options);
+  EXPECT_EQ(pieces.size(), 1u);
+  return contoursOfPiece(pieces.at(0), gridFrameOf(labels), options, 1, seeds);
+}
+
+TEST(ContourExtraction, DeepOneSliceSlotIsFilledAndItsMouthKept) {
+  const auto labels = labelMap(slottedBlock());  // its piece mask's index is the label map's
+  const FragmentContours asGiven = slotted(*labels, 2, {});
+  EXPECT_EQ(asGiven.slotVoxelsFilled, 0) << "no seed, no slot filled";
+  // Depth 2: a slot voxel whose 3 x 3 neighbourhood is bone on both neighbouring slices is
+  // filled; the mouth column, at the squares' edge, stays a notch the walls can slope into.
+  const FragmentContours deep = slotted(*labels, 2, {{4, 4, 1}});
+  EXPECT_EQ(deep.slotVoxelsFilled, 15);
+  EXPECT_DOUBLE_EQ(sliceArea(deep, 1) - sliceArea(asGiven, 1), 15.0);
+  EXPECT_DOUBLE_EQ(sliceArea(deep, 0), sliceArea(asGiven, 0));
+  EXPECT_EQ(deep.voxels, asGiven.voxels) << "the piece's voxels are the label map's";
+  // Depth 1 fills every voxel with bone above and below, the mouth too.
+  const FragmentContours all = slotted(*labels, 1, {{4, 4, 1}});
+  EXPECT_EQ(all.slotVoxelsFilled, 18);
+  EXPECT_DOUBLE_EQ(sliceArea(all, 1), sliceArea(all, 0));
+  // Depth 5 needs a 9 x 9 neighbourhood of bone, larger than the squares; depth 0 is off.
+  EXPECT_EQ(slotted(*labels, 5, {{4, 4, 1}}).slotVoxelsFilled, 0);
+  EXPECT_EQ(slotted(*labels, 0, {{4, 4, 1}}).slotVoxelsFilled, 0);
+  // A seed away from the slot, or on another slice, fills nothing.
+  EXPECT_EQ(slotted(*labels, 1, {{2, 1, 1}}).slotVoxelsFilled, 0);
+  EXPECT_EQ(slotted(*labels, 1, {{4, 4, 0}, {4, 4, 2}}).slotVoxelsFilled, 0);
+}
+
+TEST(ContourExtraction, HolesAndEndSlicesAreNotSlots) {
+  // The middle slice's hole is enclosed (only its outer contour counts anyway), and the end
+  // slices have a neighbour on one side only.
+  const std::vector<std::string> full = {".......", ".11111.", ".11111.", ".11111.",
+                                         ".11111.", ".11111.", "......."};
+  const std::vector<std::string> ring = {".......", ".11111.", ".1...1.", ".1...1.",
+                                         ".1...1.", ".11111.", "......."};
+  EXPECT_EQ(slotted(*labelMap({full, ring, full}), 1, {{3, 3, 1}}).slotVoxelsFilled, 0);
+  EXPECT_EQ(slotted(*labelMap({ring, full, ring}), 1, {{3, 3, 0}, {3, 3, 2}}).slotVoxelsFilled, 0);
+}
+
 TEST(ContourExtraction, ParallelSlicesGiveTheSerialContours) {
   PhantomOptions o;
   o.kind = PhantomKind::Mixed;

@@ -66,7 +66,9 @@ TEST(LongBonePhantom, SegmentedFromItsCtEachFragmentIsOneClosedPiece) {
   // of the epiphysis is a ring around a cavity that opens to the outside, with bone islands in
   // it, under the full disk of the next slice: the cavity's ceiling is left to the fallback,
   // whose least-area triangulation laid strips through the islands (322 crossing pairs, three
-  // pieces). The ceiling is now ear-clipped in projection with the islands as holes.
+  // pieces). The ceiling is now ear-clipped in projection with the islands as holes. Where the
+  // cavity has bone on the slice below too it is a slot one slice thin, whose floor and ceiling
+  // fall in one plane (4 crossing pairs): that slot is filled and the piece meshed again.
   Pipeline pipeline;
   runOnLongBone(pipeline, longBonePhantom(), false, {});
   ASSERT_FALSE(pipeline.pieces().empty());
@@ -83,14 +85,17 @@ TEST(LongBonePhantom, SegmentedFromItsCtEachFragmentIsOneClosedPiece) {
     EXPECT_TRUE(r.outward);
     EXPECT_EQ(1u, r.components);
     EXPECT_EQ(0u, r.verticesOffContours);
+    EXPECT_EQ(0u, r.selfIntersections);
+    EXPECT_TRUE(r.valid());
     if (i == 0) {
-      // The largest fragment: every contour point is a vertex, and 4 crossing pairs are left
-      // where the cavity is a slot one slice thin whose floor and ceiling fall in one slice
-      // plane (README, Limits).
+      // The largest fragment: every contour point is a vertex, and only its slot was filled
+      // (52 voxels when this was written); the others needed no filling.
       EXPECT_EQ(piece.cloud().size(), r.vertices);
-      EXPECT_LE(r.selfIntersections, 4u);
+      EXPECT_GT(piece.contours().slotVoxelsFilled, 0);
+      EXPECT_LT(piece.contours().slotVoxelsFilled, 200);
+      EXPECT_EQ(piece.contours().voxels, pipeline.mask(i).voxels);
     } else {
-      EXPECT_EQ(0u, r.selfIntersections);
+      EXPECT_EQ(0, piece.contours().slotVoxelsFilled);
     }
   }
 }
