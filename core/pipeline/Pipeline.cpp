@@ -56,6 +56,7 @@ void Pipeline::extract() {
   problems_.clear();
   masks_.clear();
   slotSeeds_.clear();
+  slotsTried_.clear();
   contourSeconds_.clear();
   if (labelsGiven_) labelInfo_ = labelSizes(*labels_);
   if (labelInfo_.empty())
@@ -73,6 +74,7 @@ void Pipeline::extract() {
     pieces_.push_back(std::make_unique<FragmentMesher>(std::move(f)));
     masks_.push_back(std::move(mask));
     slotSeeds_.emplace_back();
+    slotsTried_.emplace_back(nullptr, 0);
     contourSeconds_.push_back(seconds);
   }
   if (pieces_.empty()) {
@@ -158,6 +160,10 @@ void Pipeline::fillSlotsAndRetry(std::size_t i, const std::atomic<bool>* cancel)
   // mesh keeps the label map's every slot.
   const FragmentMesher& mesher = *pieces_[i];
   if (options_.contours.slotFillDepth <= 0 || mesher.report().selfIntersections == 0) return;
+  const std::pair<const FragmentMesher*, std::size_t> tried{&mesher,
+                                                            mesher.runs()[index(Stage::Sewing)]};
+  if (slotsTried_[i] == tried) return;
+  slotsTried_[i] = tried;
   const PointCloud& cloud = mesher.cloud();
   const TriangleSoup& soup = mesher.sewing().soup;
   const PieceMask& mask = masks_[i];
@@ -187,6 +193,7 @@ void Pipeline::fillSlotsAndRetry(std::size_t i, const std::atomic<bool>* cancel)
     return;
   slotSeeds_[i] = std::move(seeds);
   pieces_[i] = std::move(retry);
+  slotsTried_[i] = {pieces_[i].get(), pieces_[i]->runs()[index(Stage::Sewing)]};
 }
 
 }  // namespace fm

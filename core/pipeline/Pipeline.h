@@ -74,6 +74,9 @@ class Pipeline {
   std::vector<PieceMask> masks_;
   /// Per piece, the voxels whose slots were filled (kept, so a later retry adds to them).
   std::vector<std::vector<VoxelIndex>> slotSeeds_;
+  /// Per piece, the mesher and its sewing run whose crossings were last looked at (a run that
+  /// re-sews nothing does not retry).
+  std::vector<std::pair<const FragmentMesher*, std::size_t>> slotsTried_;
   std::vector<double> contourSeconds_;
   PipelineOptions options_;
   PipelineOptions applied_;

@@ -98,6 +98,13 @@ TEST(LongBonePhantom, SegmentedFromItsCtEachFragmentIsOneClosedPiece) {
       EXPECT_EQ(0, piece.contours().slotVoxelsFilled);
     }
   }
+  // A run with nothing changed re-meshes nothing, the retried piece included.
+  std::vector<const FragmentMesher*> before;
+  for (const auto& piece : pipeline.pieces()) before.push_back(piece.get());
+  const std::size_t sewn = pipeline.pieces()[0]->runs()[index(Stage::Sewing)];
+  pipeline.run();
+  for (std::size_t i = 0; i < before.size(); ++i) EXPECT_EQ(before[i], pipeline.pieces()[i].get());
+  EXPECT_EQ(sewn, pipeline.pieces()[0]->runs()[index(Stage::Sewing)]);
 }
 
 }  // namespace
