@@ -134,6 +134,17 @@ bool segmentsMeet(const Vec2& p, const Vec2& q, const Vec2& c, const Vec2& d) {
   return (o1 == 0 && within(c)) || (o2 == 0 && within(d));
 }
 
+/// Whether segments ab and cd meet anywhere but at a shared end: segmentsMeet both ways, after a
+/// bounding-box rejection.
+bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) ||
+      std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+      std::max(a.y(), b.y()) < std::min(c.y(), d.y()) ||
+      std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+    return false;
+  return segmentsMeet(a, b, c, d) || segmentsMeet(c, d, a, b);
+}
+
 /// Whether @p loop, dropped onto the slice plane (grid coordinates), is a simple polygon, or a
 /// weakly simple one whose only contacts are revisits of one point (a keyhole's bridge walked
 /// both ways): no two points at one place, no two edges meeting but at a shared point.
@@ -157,13 +168,7 @@ bool projectionSimple(const PointCloud& cloud, std::span<const PointId> loop) {
     for (std::size_t j = i + 1; j < n; ++j) {
       const PointId w0 = loop[j], w1 = loop[(j + 1) % n];
       if (u0 == w0 || u0 == w1 || u1 == w0 || u1 == w1) continue;  // neighbours, revisits
-      const Vec2 &c = cloud[w0].grid, &d = cloud[w1].grid;
-      if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) ||
-          std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
-          std::max(a.y(), b.y()) < std::min(c.y(), d.y()) ||
-          std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
-        continue;
-      if (segmentsMeet(a, b, c, d) || segmentsMeet(c, d, a, b)) return false;
+      if (segmentsCross(a, b, cloud[w0].grid, cloud[w1].grid)) return false;
     }
   }
   return true;
@@ -439,6 +444,11 @@ class Sewer {
   /// job gives up too. The fill count alone lets a saddle in a crowded slice pair retry wide
   /// fills a thousand times.
   mutable std::size_t crossTests_ = 0;
+  /// A job's (or a re-fill's) fills start with the whole of both budgets.
+  void resetFillBudgets() {
+    fillBudget_ = kFillBudget;
+    crossTests_ = 0;
+  }
 
   const PointCloud& cloud_;
   const TetraTree& tree_;
@@ -1154,8 +1164,7 @@ void Sewer::polishStrayFans() {
     std::vector<std::vector<PointId>> polylines;
     bool branched = false;
     pending_ = &fill;
-    fillBudget_ = kFillBudget;
-    crossTests_ = 0;
+    resetFillBudgets();
     const bool filled = fillHole(*loop, k, fill, polylines, branched);
     pending_ = nullptr;
     if (!filled || 2.0 * strayArea(fill, k) >= stray) {
@@ -1197,14 +1206,12 @@ void Sewer::runJob(const Job& job) {
     bool branched = false;
     strict_ = true;
     pending_ = &tris;
-    fillBudget_ = kFillBudget;
-    crossTests_ = 0;
+    resetFillBudgets();
     bool filled = fillHole(job.loop, job.slice, tris, polylines, branched);
     if (!filled) {
       // No crossing-free tiling: close the gap anyway (a hole is worse), and count it.
       strict_ = false;
-      fillBudget_ = kFillBudget;
-      crossTests_ = 0;
+      resetFillBudgets();
       tris.clear();
       polylines.clear();
       filled = fillHole(job.loop, job.slice, tris, polylines, branched);
@@ -1372,7 +1379,7 @@ bool Sewer::keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& 
       for (std::size_t e = 0; e < l.size() && clear; ++e) {
         const Vec2 &c = cloud_[l[e]].grid, &f = cloud_[l[(e + 1) % l.size()]].grid;
         if (c == p || c == q || f == p || f == q) continue;  // edges at the bridge's ends
-        clear = !segmentsMeet(p, q, c, f) && !segmentsMeet(c, f, p, q);
+        clear = !segmentsCross(p, q, c, f);
       }
     };
     check(loop);  // with the holes joined so far
