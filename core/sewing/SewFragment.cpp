@@ -209,6 +209,30 @@ bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
 /// The boundary of @p tris as one loop, in the order of its half-edges (the order a re-fill of
 /// the region must keep); nullopt unless the boundary is one simple loop (the triangles form a
 /// disk).
+/// The boundary half-edges of @p tris (edges of one triangle), as that triangle runs them, sorted.
+std::vector<std::pair<PointId, PointId>> boundaryHalfEdges(std::span<const Triangle> tris) {
+  const EdgeTable table = buildEdgeTable(tris);
+  std::vector<std::pair<PointId, PointId>> edges;
+  for (std::size_t g = 0; g < table.edgeCount(); ++g)
+    if (const auto uses = table.edge(g); uses.size() == 1)
+      edges.push_back(uses[0].forward ? std::pair{uses[0].lo, uses[0].hi}
+                                      : std::pair{uses[0].hi, uses[0].lo});
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
+/// Whether @p loop runs along exactly @p edges (boundaryHalfEdges of its fill): its consecutive
+/// points, less the slits it walks both ways (its fill joins their two sides).
+bool loopRuns(const std::vector<PointId>& loop,
+              const std::vector<std::pair<PointId, PointId>>& edges) {
+  std::set<std::pair<PointId, PointId>> own;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const PointId a = loop[i], b = loop[(i + 1) % loop.size()];
+    if (!own.erase({b, a})) own.emplace(a, b);
+  }
+  return std::equal(own.begin(), own.end(), edges.begin(), edges.end());
+}
+
 std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris) {
   const EdgeTable table = buildEdgeTable(tris);
   std::unordered_map<PointId, PointId> next;
@@ -463,6 +487,8 @@ class Sewer {
   std::map<int, std::vector<std::uint32_t>> contoursBySlice_;
   std::vector<Vec3> positions_;
   std::unordered_map<int, std::vector<std::size_t>> slabIndex_;  ///< soup triangles per pair
+  /// The loop each seam or branch job filled, by its step's index (polishStrayFans re-fills it).
+  std::unordered_map<std::size_t, std::vector<PointId>> stepLoops_;
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
   SewingStrategy strategy_;
@@ -1149,7 +1175,14 @@ void Sewer::polishStrayFans() {
     if (stray <= kStrayArea) continue;
     // The re-fill keeps the boundary's orientation (the reverse is refused by the guard: the
     // neighbours hold those half-edges).
-    const std::optional<std::vector<PointId>> loop = boundaryLoop(old);
+    std::optional<std::vector<PointId>> loop = boundaryLoop(old);
+    // A saddle's loop may walk a slit both ways (a rung joining an island to the rim): the
+    // step's boundary is then two loops with no walk of their own, and the job's loop is used
+    // when the step's boundary is still exactly it.
+    if (!loop)
+      if (auto it = stepLoops_.find(s);
+          it != stepLoops_.end() && loopRuns(it->second, boundaryHalfEdges(old)))
+        loop = it->second;
     if (!loop) continue;
     // Out of the guard and of every slice pair's index they are in (a ledge cap of the step
     // is in a neighbouring pair too) while the re-fill is tried.
@@ -1222,6 +1255,7 @@ void Sewer::runJob(const Job& job) {
       return;
     }
     if (branched) kind = SewKind::Branch;
+    stepLoops_[result_.steps.size()] = job.loop;
   } else {  // Cap
     auto tiles = earClip(cloud_, job.loop);
     if (!tiles || !guard_.tryAdd(*tiles)) {
