@@ -931,10 +931,13 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
   const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
   if (runs.size() != 2) return false;
   inOverhang_ = true;
-  // A stray fan's lobe or bay is most of the long chain, so its chord is among the longest: a
-  // short search (and the test runs on every fan that strays, so it must stay cheap).
+  // A stray fan's lobe or bay is most of the long chain, so its chord is among the longest. The
+  // longest chords of a long chain mostly meet a contour, though: in a fan over 66 and 81 points
+  // (abdomen-ct label 2) 1 522 of the first 1 533 did, and one over 22 and 7 found its ledge
+  // with the eighth cap it tried. Both searches examine as many (polishing runs only on the few
+  // fans that stray; abdomen-ct's 43 pieces took no longer).
   const bool longestFirst = search == LedgeSearch::Strays;
-  const std::size_t kChordsExamined = longestFirst ? 300 : 4000, kCapsTried = longestFirst ? 3 : 8;
+  constexpr std::size_t kChordsExamined = 4000, kCapsTried = 8;
   std::size_t examined = 0, tried = 0;
   bool filled = false;
   const std::size_t longest = std::max(runs[0].size(), runs[1].size());
