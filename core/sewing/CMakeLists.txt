@@ -1,4 +1,4 @@
 fragmesh_add_library(sewing
-  SOURCES ChainStrip.cpp EarClipping.cpp HalfEdgeGuard.cpp MeshFragment.cpp
+  SOURCES BoundaryLoop.cpp ChainStrip.cpp EarClipping.cpp HalfEdgeGuard.cpp MeshFragment.cpp
     MinAreaTriangulation.cpp SewFragment.cpp SewingOptions.cpp SewingResult.cpp SlabHoles.cpp
   LINKS fragmesh::patches fragmesh::tetratree fragmesh::mesh)

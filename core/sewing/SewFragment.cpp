@@ -6,6 +6,7 @@
 #include "core/mesh/SelfIntersection.h"
 #include "core/mesh/TriangleIntersection.h"
 #include "core/mesh/Validate.h"
+#include "core/sewing/BoundaryLoop.h"
 #include "core/sewing/ChainStrip.h"
 #include "core/sewing/EarClipping.h"
 #include "core/sewing/HalfEdgeGuard.h"
@@ -204,55 +205,6 @@ bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
   if (const auto p = interiorPoint(cloud, a); p && strictlyInsideGrid(cloud, *p, b)) return true;
   if (const auto p = interiorPoint(cloud, b); p && strictlyInsideGrid(cloud, *p, a)) return true;
   return false;
-}
-
-/// The boundary of @p tris as one loop, in the order of its half-edges (the order a re-fill of
-/// the region must keep); nullopt unless the boundary is one simple loop (the triangles form a
-/// disk).
-/// The boundary half-edges of @p tris (edges of one triangle), as that triangle runs them, sorted.
-std::vector<std::pair<PointId, PointId>> boundaryHalfEdges(std::span<const Triangle> tris) {
-  const EdgeTable table = buildEdgeTable(tris);
-  std::vector<std::pair<PointId, PointId>> edges;
-  for (std::size_t g = 0; g < table.edgeCount(); ++g)
-    if (const auto uses = table.edge(g); uses.size() == 1)
-      edges.push_back(uses[0].forward ? std::pair{uses[0].lo, uses[0].hi}
-                                      : std::pair{uses[0].hi, uses[0].lo});
-  std::sort(edges.begin(), edges.end());
-  return edges;
-}
-
-/// Whether @p loop runs along exactly @p edges (boundaryHalfEdges of its fill): its consecutive
-/// points, less the slits it walks both ways (its fill joins their two sides).
-bool loopRuns(const std::vector<PointId>& loop,
-              const std::vector<std::pair<PointId, PointId>>& edges) {
-  std::set<std::pair<PointId, PointId>> own;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const PointId a = loop[i], b = loop[(i + 1) % loop.size()];
-    if (!own.erase({b, a})) own.emplace(a, b);
-  }
-  return std::equal(own.begin(), own.end(), edges.begin(), edges.end());
-}
-
-std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris) {
-  const EdgeTable table = buildEdgeTable(tris);
-  std::unordered_map<PointId, PointId> next;
-  for (std::size_t g = 0; g < table.edgeCount(); ++g)
-    if (const auto uses = table.edge(g); uses.size() == 1) {
-      const auto [from, to] =
-          uses[0].forward ? std::pair{uses[0].lo, uses[0].hi} : std::pair{uses[0].hi, uses[0].lo};
-      if (!next.emplace(from, to).second) return std::nullopt;
-    }
-  if (next.empty()) return std::nullopt;
-  std::vector<PointId> loop{next.begin()->first};
-  for (;;) {
-    const auto it = next.find(loop.back());
-    if (it == next.end()) return std::nullopt;
-    if (it->second == loop.front()) break;
-    if (loop.size() == next.size()) return std::nullopt;
-    loop.push_back(it->second);
-  }
-  if (loop.size() != next.size()) return std::nullopt;
-  return loop;
 }
 
 /// Past this many fillHole calls a job gives up (see Sewer::fillBudget_).

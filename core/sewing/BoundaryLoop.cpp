@@ -1,0 +1,53 @@
+#include "core/sewing/BoundaryLoop.h"
+
+#include "core/mesh/EdgeTable.h"
+
+#include <algorithm>
+#include <set>
+#include <unordered_map>
+
+namespace fm {
+
+std::vector<std::pair<PointId, PointId>> boundaryHalfEdges(std::span<const Triangle> tris) {
+  const EdgeTable table = buildEdgeTable(tris);
+  std::vector<std::pair<PointId, PointId>> edges;
+  for (std::size_t g = 0; g < table.edgeCount(); ++g)
+    if (const auto uses = table.edge(g); uses.size() == 1)
+      edges.push_back(uses[0].forward ? std::pair{uses[0].lo, uses[0].hi}
+                                      : std::pair{uses[0].hi, uses[0].lo});
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
+std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris) {
+  const EdgeTable table = buildEdgeTable(tris);
+  std::unordered_map<PointId, PointId> next;
+  for (std::size_t g = 0; g < table.edgeCount(); ++g)
+    if (const auto uses = table.edge(g); uses.size() == 1) {
+      const auto [from, to] =
+          uses[0].forward ? std::pair{uses[0].lo, uses[0].hi} : std::pair{uses[0].hi, uses[0].lo};
+      if (!next.emplace(from, to).second) return std::nullopt;
+    }
+  if (next.empty()) return std::nullopt;
+  std::vector<PointId> loop{next.begin()->first};
+  for (;;) {
+    const auto it = next.find(loop.back());
+    if (it == next.end()) return std::nullopt;
+    if (it->second == loop.front()) break;
+    if (loop.size() == next.size()) return std::nullopt;
+    loop.push_back(it->second);
+  }
+  if (loop.size() != next.size()) return std::nullopt;
+  return loop;
+}
+
+bool loopRuns(std::span<const PointId> loop, std::span<const std::pair<PointId, PointId>> edges) {
+  std::set<std::pair<PointId, PointId>> own;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const PointId a = loop[i], b = loop[(i + 1) % loop.size()];
+    if (!own.erase({b, a})) own.emplace(a, b);
+  }
+  return std::equal(own.begin(), own.end(), edges.begin(), edges.end());
+}
+
+}  // namespace fm

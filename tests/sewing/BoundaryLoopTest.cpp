@@ -1,0 +1,52 @@
+// The boundary walks the polish of stray fans re-fills along (core/sewing/BoundaryLoop.h).
+#include "core/sewing/BoundaryLoop.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace fm {
+namespace {
+
+// A square 0..3 (counter-clockwise) round a square hole 4..7, in eight triangles.
+const std::vector<Triangle> kAnnulus = {{0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
+                                        {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+
+TEST(BoundaryLoop, ADiskHasOneLoopInItsTrianglesOrder) {
+  const std::vector<Triangle> square = {{0, 1, 2}, {0, 2, 3}};
+  const auto loop = boundaryLoop(square);
+  ASSERT_TRUE(loop);
+  ASSERT_EQ(4u, loop->size());
+  // Any rotation of 0 1 2 3, never the reverse.
+  const auto at = std::find(loop->begin(), loop->end(), PointId{0});
+  ASSERT_NE(loop->end(), at);
+  std::vector<PointId> fromZero(at, loop->end());
+  fromZero.insert(fromZero.end(), loop->begin(), at);
+  EXPECT_EQ((std::vector<PointId>{0, 1, 2, 3}), fromZero);
+  EXPECT_TRUE(loopRuns(*loop, boundaryHalfEdges(square)));
+  const std::vector<PointId> reversed{0, 3, 2, 1};
+  EXPECT_FALSE(loopRuns(reversed, boundaryHalfEdges(square)));
+}
+
+TEST(BoundaryLoop, TwoLoopsOrAPinchedBoundaryHaveNoWalk) {
+  EXPECT_FALSE(boundaryLoop(kAnnulus));
+  const std::vector<Triangle> bowtie = {{0, 1, 2}, {0, 3, 4}};  // meet at point 0 only
+  EXPECT_FALSE(boundaryLoop(bowtie));
+  EXPECT_FALSE(boundaryLoop(std::vector<Triangle>{}));
+}
+
+TEST(BoundaryLoop, ALoopWithASlitRunsAlongTheRimAndTheHoleItJoins) {
+  const auto edges = boundaryHalfEdges(kAnnulus);
+  ASSERT_EQ(8u, edges.size());
+  // Round the rim, in along the slit 0-4, round the hole the other way, and out again.
+  const std::vector<PointId> slit{0, 1, 2, 3, 0, 4, 7, 6, 5, 4};
+  EXPECT_TRUE(loopRuns(slit, edges));
+  // The hole walked the wrong way, or the rim alone, is not this fill's boundary.
+  const std::vector<PointId> wrongWay{0, 1, 2, 3, 0, 4, 5, 6, 7, 4};
+  EXPECT_FALSE(loopRuns(wrongWay, edges));
+  const std::vector<PointId> rim{0, 1, 2, 3};
+  EXPECT_FALSE(loopRuns(rim, edges));
+}
+
+}  // namespace
+}  // namespace fm
