@@ -5,7 +5,6 @@
 #include "core/imaging/Segmentation.h"
 
 #include <itkContourExtractor2DImageFilter.h>
-#include <itkRelabelComponentImageFilter.h>
 
 #include <algorithm>
 #include <array>
@@ -38,7 +37,8 @@ struct LabelCrop {
   std::array<long, 3> offset;  ///< index, in the source image, of the crop's voxel (0, 0, 0)
 };
 
-LabelCrop cropValue(const LabelImage& source, std::uint16_t value, const Box& box) {
+template <class Image>
+LabelCrop cropValue(const Image& source, typename Image::PixelType value, const Box& box) {
   const auto full = source.GetLargestPossibleRegion().GetSize();
   LabelCrop crop;
   crop.offset = {box.lo[0] - 1, box.lo[1] - 1, box.lo[2]};
@@ -49,7 +49,7 @@ LabelCrop cropValue(const LabelImage& source, std::uint16_t value, const Box& bo
   crop.mask = MaskImage::New();
   crop.mask->SetRegions(size);
   crop.mask->Allocate(true);
-  const std::uint16_t* src = source.GetBufferPointer();
+  const typename Image::PixelType* src = source.GetBufferPointer();
   std::uint8_t* dst = crop.mask->GetBufferPointer();
   for (long k = box.lo[2]; k <= box.hi[2]; ++k)
     for (long j = box.lo[1]; j <= box.hi[1]; ++j)
@@ -119,8 +119,9 @@ using ComponentImage = itk::Image<std::uint32_t, 3>;
 /// through faces only. Voxels touching across slices by an edge or a corner have contours whose
 /// regions do not overlap in projection, so nothing is sewn between them: as one piece they
 /// would give a mesh of several components. ITK's connected-component filters know only face
-/// or full connectivity, hence this union-find (path halving) in one raster pass.
-ComponentImage::Pointer sliceStackComponents(const MaskImage& mask) {
+/// or full connectivity, hence this union-find (path halving) in one raster pass. The components
+/// are numbered 1..n in the raster order of their first voxel; @p count receives n.
+ComponentImage::Pointer sliceStackComponents(const MaskImage& mask, std::uint32_t& count) {
   const auto size = mask.GetLargestPossibleRegion().GetSize();
   const long nx = long(size[0]), ny = long(size[1]), nz = long(size[2]);
   const std::uint8_t* in = mask.GetBufferPointer();
@@ -163,9 +164,15 @@ ComponentImage::Pointer sliceStackComponents(const MaskImage& mask) {
         }
         label[at] = own;
       }
+  // Every id points to a smaller one or to itself (a root: the smallest id of its set). So in id
+  // order each entry's target is already renumbered when it is reached, and the roots are
+  // numbered in the raster order of their component's first voxel.
+  count = 0;
+  for (std::uint32_t x = 1; x < parent.size(); ++x)
+    parent[x] = parent[x] == x ? ++count : parent[parent[x]];
   const std::size_t n = std::size_t(nx) * std::size_t(ny) * std::size_t(nz);
   for (std::size_t v = 0; v < n; ++v)
-    if (label[v]) label[v] = find(label[v]);
+    if (label[v]) label[v] = parent[label[v]];
   return out;
 }
 
@@ -185,29 +192,35 @@ std::vector<PieceMask> labelPieces(const LabelImage& labels, const ContourOption
     if (!options.labels.empty() &&
         std::find(options.labels.begin(), options.labels.end(), label) == options.labels.end())
       continue;
-    const LabelCrop crop = cropValue(labels, static_cast<std::uint16_t>(label), box);
-    auto relabel = itk::RelabelComponentImageFilter<ComponentImage, LabelImage>::New();
-    relabel->SetInput(sliceStackComponents(*crop.mask));
-    relabel->SetMinimumObjectSize(
-        static_cast<itk::SizeValueType>(std::max<std::int64_t>(1, options.minPieceVoxels)));
-    relabel->Update();
-    const LabelImage* pieces = relabel->GetOutput();
-    const auto size = pieces->GetLargestPossibleRegion().GetSize();
+    LabelCrop crop = cropValue(labels, static_cast<std::uint16_t>(label), box);
+    std::uint32_t count = 0;
+    const ComponentImage::Pointer components = sliceStackComponents(*crop.mask, count);
+    crop.mask = nullptr;  // only its offset is used from here: the label's box is held once
+    const auto size = components->GetLargestPossibleRegion().GetSize();
     // Each piece gets its own tight crop: a label with many small pieces must not copy its whole
     // bounding box once per piece.
-    std::vector<Box> pieceBoxes(relabel->GetNumberOfObjects());
-    const std::uint16_t* src = pieces->GetBufferPointer();
+    std::vector<Box> boxOf(std::size_t(count) + 1);
+    const std::uint32_t* src = components->GetBufferPointer();
     for (long k = 0; k < long(size[2]); ++k)
       for (long j = 0; j < long(size[1]); ++j)
         for (long i = 0; i < long(size[0]); ++i, ++src)
-          if (*src) pieceBoxes[*src - 1].add(i, j, k);
-    for (std::size_t p = 0; p < pieceBoxes.size(); ++p) {
-      const Box& b = pieceBoxes[p];
+          if (*src) boxOf[*src].add(i, j, k);
+    // The pieces as ITK's RelabelComponentImageFilter numbers them: the largest first, equal
+    // sizes in their first voxel's order, those under minPieceVoxels dropped. (The filter
+    // would hold a second image of the label's box.)
+    std::vector<std::uint32_t> order;
+    for (std::uint32_t c = 1; c <= count; ++c)
+      if (boxOf[c].voxels >= std::max<std::int64_t>(1, options.minPieceVoxels)) order.push_back(c);
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return boxOf[a].voxels > boxOf[b].voxels;
+    });
+    for (std::size_t p = 0; p < order.size(); ++p) {
+      const Box& b = boxOf[order[p]];
       PieceMask piece;
       piece.label = label;
       piece.piece = static_cast<int>(p);
       piece.voxels = b.voxels;
-      LabelCrop own = cropValue(*pieces, static_cast<std::uint16_t>(p + 1), b);
+      LabelCrop own = cropValue(*components, order[p], b);
       piece.mask = own.mask;
       for (int d = 0; d < 3; ++d) piece.offset[d] = crop.offset[d] + own.offset[d];
       result.push_back(std::move(piece));

@@ -186,24 +186,43 @@ Study loadStudy(const fs::path& path, const LoadOptions& options) {
   return study;
 }
 
+namespace {
+
+/// Refuses a label map that is not on @p reference's grid.
+template <typename Image>
+void checkSameGrid(const Image& labels, const HuImage& reference, const fs::path& path) {
+  const auto a = gridFrameOf(labels), b = gridFrameOf(reference);
+  const auto sa = labels.GetLargestPossibleRegion().GetSize(),
+             sb = reference.GetLargestPossibleRegion().GetSize();
+  const double tol = 1e-3 * b.spacing.minCoeff();
+  if (sa != sb || (a.spacing - b.spacing).cwiseAbs().maxCoeff() > tol ||
+      (a.origin - b.origin).cwiseAbs().maxCoeff() > tol ||
+      (a.direction - b.direction).cwiseAbs().maxCoeff() > 1e-4) {
+    std::ostringstream msg;
+    msg << "label map '" << path.string() << "' is not on the CT's grid (labels " << sa[0] << "x"
+        << sa[1] << "x" << sa[2] << ", CT " << sb[0] << "x" << sb[1] << "x" << sb[2]
+        << ", or a different spacing/origin/orientation); resample it onto the CT first";
+    throw InputError(msg.str());
+  }
+}
+
+}  // namespace
+
 LabelImage::Pointer loadLabelMap(const fs::path& path, const HuImage* reference) {
-  using FloatImage = itk::Image<float, 3>;
-  FloatImage::Pointer raw = readVolume<FloatImage>(path, {});
-  if (reference) {
-    const auto a = gridFrameOf(*raw), b = gridFrameOf(*reference);
-    const auto sa = raw->GetLargestPossibleRegion().GetSize(),
-               sb = reference->GetLargestPossibleRegion().GetSize();
-    const double tol = 1e-3 * b.spacing.minCoeff();
-    if (sa != sb || (a.spacing - b.spacing).cwiseAbs().maxCoeff() > tol ||
-        (a.origin - b.origin).cwiseAbs().maxCoeff() > tol ||
-        (a.direction - b.direction).cwiseAbs().maxCoeff() > 1e-4) {
-      std::ostringstream msg;
-      msg << "label map '" << path.string() << "' is not on the CT's grid (labels " << sa[0] << "x"
-          << sa[1] << "x" << sa[2] << ", CT " << sb[0] << "x" << sb[1] << "x" << sb[2]
-          << ", or a different spacing/origin/orientation); resample it onto the CT first";
-      throw InputError(msg.str());
+  // Labels stored as 8- or 16-bit unsigned integers are read as they are: every value is a
+  // label. Any other type goes through float and is checked voxel by voxel, at twice the
+  // memory of the label image (a 320 M-voxel map: 1.2 GiB more at the study's peak).
+  if (fs::is_regular_file(path)) {
+    const itk::IOComponentEnum type = readHeader(path)->GetComponentType();
+    if (type == itk::IOComponentEnum::UCHAR || type == itk::IOComponentEnum::USHORT) {
+      LabelImage::Pointer labels = readVolume<LabelImage>(path, {});
+      if (reference) checkSameGrid(*labels, *reference, path);
+      return labels;
     }
   }
+  using FloatImage = itk::Image<float, 3>;
+  FloatImage::Pointer raw = readVolume<FloatImage>(path, {});
+  if (reference) checkSameGrid(*raw, *reference, path);
   auto labels = LabelImage::New();
   labels->CopyInformation(raw);
   labels->SetRegions(raw->GetLargestPossibleRegion());

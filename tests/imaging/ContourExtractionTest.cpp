@@ -136,6 +136,25 @@ TEST(ContourExtraction, PiecesJoinDiagonalsWithinASliceAndFacesBetweenSlices) {
   EXPECT_EQ(fragments[0].contours.size(), 2u);
 }
 
+TEST(ContourExtraction, PiecesComeLargestFirstThenInRasterOrder) {
+  // Three pieces of one slice: two of two voxels (rows 0 and 2) and a lone voxel (row 0).
+  const auto labels = labelMap({{"11...1", "......", "....11"}});
+  const auto pieces = labelPieces(*labels, voxelPieces());
+  ASSERT_EQ(pieces.size(), 3u);
+  EXPECT_EQ(pieces[0].voxels, 2);
+  EXPECT_EQ(pieces[1].voxels, 2);
+  EXPECT_EQ(pieces[2].voxels, 1);
+  EXPECT_LT(pieces[0].offset[1], pieces[1].offset[1]) << "equal sizes keep their raster order";
+  EXPECT_LT(pieces[2].offset[1], pieces[1].offset[1]);
+  for (std::size_t p = 0; p < pieces.size(); ++p) EXPECT_EQ(pieces[p].piece, int(p));
+  ContourOptions options = voxelPieces();
+  options.minPieceVoxels = 2;  // the lone voxel goes
+  const auto kept = labelPieces(*labels, options);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(kept[0].offset, pieces[0].offset);
+  EXPECT_EQ(kept[1].offset, pieces[1].offset);
+}
+
 TEST(ContourExtraction, PhysicalCoordinatesFollowTheGrid) {
   const auto labels = labelMap({{"...", ".1.", "..."}, {"...", ".1.", "..."}}, Vec3(0.5, 0.5, 2.0));
   const auto fragments = extractContours(*labels, voxelPieces());

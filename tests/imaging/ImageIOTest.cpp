@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -122,6 +123,32 @@ TEST_F(ImageIOTest, LabelMapsMustShareTheGrid) {
   labels.voxels.resize(90);
   writeImage(*toItkImage(labels), dir_ / "small.nii.gz");
   EXPECT_THROW(loadLabelMap(dir_ / "small.nii.gz", ct.GetPointer()), InputError);
+}
+
+TEST_F(ImageIOTest, LabelMapsOfAnyStoredTypeLoadAlike) {
+  // 16-bit unsigned labels are read as stored; float ones through the checked conversion.
+  const auto ct = volume();
+  LabelGrid labels;
+  labels.size = {6, 5, 4};
+  labels.frame = gridFrameOf(*ct);
+  HuGrid asFloat;
+  asFloat.size = labels.size;
+  asFloat.frame = labels.frame;
+  for (std::size_t v = 0; v < 120; ++v) {
+    labels.voxels.push_back(static_cast<std::uint16_t>(v % 7 == 0 ? 300 + v : v % 3));
+    asFloat.voxels.push_back(static_cast<float>(labels.voxels.back()));
+  }
+  writeImage(*toItkImage(labels), dir_ / "u16.nii.gz");
+  writeImage(*toItkImage(asFloat), dir_ / "float.nii.gz");
+  const auto a = loadLabelMap(dir_ / "u16.nii.gz", ct.GetPointer());
+  const auto b = loadLabelMap(dir_ / "float.nii.gz", ct.GetPointer());
+  EXPECT_TRUE(
+      std::equal(a->GetBufferPointer(), a->GetBufferPointer() + 120, b->GetBufferPointer()));
+  EXPECT_EQ(a->GetBufferPointer()[7], 307);
+  EXPECT_LT((gridFrameOf(*a).origin - gridFrameOf(*ct).origin).norm(), 1e-4);
+  asFloat.voxels[5] = -3.0f;  // not a label
+  writeImage(*toItkImage(asFloat), dir_ / "negative.nii.gz");
+  EXPECT_THROW(loadLabelMap(dir_ / "negative.nii.gz", ct.GetPointer()), InputError);
 }
 
 TEST_F(ImageIOTest, NeverOverwritesWithAHalfFile) {
