@@ -13,6 +13,8 @@
 # timeout, for ~5 min more of the stage. The same segmentation and separation code runs here on
 # the phantoms (tests/imaging: Segmentation.*, RegionMerge.*) and on the abdomen CT. Measured on
 # 2 idle cores, the whole stage took 22 min: configure and build 17, the 387 tests 5.
+# Also left out: RealData/PelvisMeshSimplified.* (both pelves meshed again with the contour
+# tolerance, 10 s each in release): the same engine runs here on both pelves at full resolution.
 #
 # Any finding fails the run: -fno-sanitize-recover and halt_on_error stop at the first report,
 # leaks are checked at exit. A finding ends the process with exit code 86 (ASan, LSan) or 87
@@ -34,4 +36,4 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:exitcode=86
 export LSAN_OPTIONS=suppressions=$supp/lsan.supp
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=87:suppressions=$supp/ubsan.supp
 ctest --test-dir "$build" --output-on-failure -j 2 --timeout 900 \
-  -E '^RealData\.PelvisAutomaticFragments'
+  -E '^RealData\.PelvisAutomaticFragments|^RealData/PelvisMeshSimplified\.'

@@ -91,6 +91,58 @@ TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
 
 INSTANTIATE_TEST_SUITE_P(RealData, PelvisMesh, ::testing::Values("001", "002"));
 
+// Issue 5's acceptance with the contour tolerance at half the in-plane spacing: far fewer
+// points and triangles, the same guarantees. 001's sacrum (label 1) is the one piece known to be
+// farther than a voxel diagonal (docs/method.md, stray fans: a notch whose opening moves
+// between slices): bounded here so it cannot grow unnoticed.
+class PelvisMeshSimplified : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PelvisMeshSimplified, EveryLargePieceStaysValidAndNearMarchingCubes) {
+  const fs::path ct = dataDir() / "pelvis-fracture" / (GetParam() + "_ct.nii.gz");
+  if (!fs::exists(ct))
+    GTEST_SKIP() << "real data not found: " << ct << " (see ../shared/data/README.md)";
+  Study study = loadStudy(ct);
+  auto labels = loadLabelMap(dataDir() / "pelvis-fracture" / (GetParam() + "_labels.nii.gz"),
+                             study.ct.GetPointer());
+  const auto spacing = study.ct->GetSpacing();
+  Pipeline pipeline;
+  PipelineOptions options;
+  options.contours.simplifyToleranceMm = 0.5 * spacing[0];
+  pipeline.setOptions(options);
+  pipeline.setStudy(std::move(study), labels);
+  pipeline.run();
+  const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
+  const double diagonal =
+      std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
+  std::size_t large = 0, triangles = 0, mcTriangles = 0;
+  for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
+    const FragmentMesher& m = *pipeline.pieces()[i];
+    const int label = m.contours().label;
+    SCOPED_TRACE("label " + std::to_string(label) + " piece " + std::to_string(m.contours().piece));
+    const MeshReport& r = m.report();
+    EXPECT_TRUE(r.valid());
+    if (double(m.contours().voxels) * voxelMm3 < 1000.0) continue;
+    ++large;
+    EXPECT_EQ(r.components, 1u);
+    const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
+    triangles += r.triangles;
+    mcTriangles += mc.triangles.size();
+    EXPECT_NEAR(r.volumeMm3 / signedVolume(mc.positions, mc.triangles), 1.0, 0.01);
+    const std::vector<Vec3> ours = positionsOf(m.cloud());
+    const DistanceReport d =
+        surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
+    std::printf("%s simplified label %2d: %zu triangles, Hausdorff %.2f mm (diagonal %.2f)\n",
+                GetParam().c_str(), label, r.triangles, d.hausdorffMm, diagonal);
+    EXPECT_LE(d.hausdorffMm, GetParam() == "001" && label == 1 ? 10.0 : diagonal);
+  }
+  // Measured (2026-12-18): 001 label 1 8.5 mm, its other large pieces 1.0-1.3 mm (diagonal
+  // 1.58 mm); 002 0.66-0.95 mm (1.33 mm); about 8.5 times fewer triangles than marching cubes.
+  EXPECT_GE(large, 4u);
+  EXPECT_LT(5 * triangles, mcTriangles);
+}
+
+INSTANTIATE_TEST_SUITE_P(RealData, PelvisMeshSimplified, ::testing::Values("001", "002"));
+
 // The abdomen CT (3 mm voxels) segmented from HU: coarse slices make contours change much from
 // one slice to the next, the hardest input for slice-to-slice sewing.
 TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
