@@ -20,17 +20,33 @@ fs::path dataDir() {
   return fs::path(FRAGMESH_DATA_DIR);
 }
 
+fs::path pelvisCt(const std::string& name) {
+  return dataDir() / "pelvis-fracture" / (name + "_ct.nii.gz");
+}
+
+/// Pelvis @p name with its true labels set on @p pipeline (and, with @p halfSpacingTolerance,
+/// its contours simplified at half the in-plane spacing); false when the data is absent.
+bool setPelvis(const std::string& name, Pipeline& pipeline, bool halfSpacingTolerance = false) {
+  if (!fs::exists(pelvisCt(name))) return false;
+  Study study = loadStudy(pelvisCt(name));
+  auto labels = loadLabelMap(dataDir() / "pelvis-fracture" / (name + "_labels.nii.gz"),
+                             study.ct.GetPointer());
+  if (halfSpacingTolerance) {
+    PipelineOptions options;
+    options.contours.simplifyToleranceMm = 0.5 * study.ct->GetSpacing()[0];
+    pipeline.setOptions(options);
+  }
+  pipeline.setStudy(std::move(study), labels);
+  return true;
+}
+
 class PelvisMesh : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PelvisMesh, EveryPieceIsMeshedOnItsContourPoints) {
-  const fs::path ct = dataDir() / "pelvis-fracture" / (GetParam() + "_ct.nii.gz");
-  if (!fs::exists(ct))
-    GTEST_SKIP() << "real data not found: " << ct << " (see ../shared/data/README.md)";
-  Study study = loadStudy(ct);
-  auto labels = loadLabelMap(dataDir() / "pelvis-fracture" / (GetParam() + "_labels.nii.gz"),
-                             study.ct.GetPointer());
   Pipeline pipeline;
-  pipeline.setStudy(std::move(study), labels);
+  if (!setPelvis(GetParam(), pipeline))
+    GTEST_SKIP() << "real data not found: " << pelvisCt(GetParam())
+                 << " (see ../shared/data/README.md)";
   pipeline.run();
   ASSERT_FALSE(pipeline.pieces().empty());
   const auto spacing = pipeline.labels()->GetSpacing();
@@ -98,19 +114,12 @@ INSTANTIATE_TEST_SUITE_P(RealData, PelvisMesh, ::testing::Values("001", "002"));
 class PelvisMeshSimplified : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PelvisMeshSimplified, EveryLargePieceStaysValidAndNearMarchingCubes) {
-  const fs::path ct = dataDir() / "pelvis-fracture" / (GetParam() + "_ct.nii.gz");
-  if (!fs::exists(ct))
-    GTEST_SKIP() << "real data not found: " << ct << " (see ../shared/data/README.md)";
-  Study study = loadStudy(ct);
-  auto labels = loadLabelMap(dataDir() / "pelvis-fracture" / (GetParam() + "_labels.nii.gz"),
-                             study.ct.GetPointer());
-  const auto spacing = study.ct->GetSpacing();
   Pipeline pipeline;
-  PipelineOptions options;
-  options.contours.simplifyToleranceMm = 0.5 * spacing[0];
-  pipeline.setOptions(options);
-  pipeline.setStudy(std::move(study), labels);
+  if (!setPelvis(GetParam(), pipeline, true))
+    GTEST_SKIP() << "real data not found: " << pelvisCt(GetParam())
+                 << " (see ../shared/data/README.md)";
   pipeline.run();
+  const auto spacing = pipeline.labels()->GetSpacing();
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
   const double diagonal =
       std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
