@@ -8,26 +8,32 @@
 
 namespace fm {
 
-std::vector<std::pair<PointId, PointId>> boundaryHalfEdges(std::span<const Triangle> tris) {
+namespace {
+
+/// The boundary half-edges of @p tris in the edge table's order (boundaryLoop's walk starts from
+/// it, so re-fills are the same from run to run).
+std::vector<std::pair<PointId, PointId>> unsortedBoundaryHalfEdges(std::span<const Triangle> tris) {
   const EdgeTable table = buildEdgeTable(tris);
   std::vector<std::pair<PointId, PointId>> edges;
   for (std::size_t g = 0; g < table.edgeCount(); ++g)
     if (const auto uses = table.edge(g); uses.size() == 1)
       edges.push_back(uses[0].forward ? std::pair{uses[0].lo, uses[0].hi}
                                       : std::pair{uses[0].hi, uses[0].lo});
+  return edges;
+}
+
+}  // namespace
+
+std::vector<std::pair<PointId, PointId>> boundaryHalfEdges(std::span<const Triangle> tris) {
+  std::vector<std::pair<PointId, PointId>> edges = unsortedBoundaryHalfEdges(tris);
   std::sort(edges.begin(), edges.end());
   return edges;
 }
 
 std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris) {
-  const EdgeTable table = buildEdgeTable(tris);
   std::unordered_map<PointId, PointId> next;
-  for (std::size_t g = 0; g < table.edgeCount(); ++g)
-    if (const auto uses = table.edge(g); uses.size() == 1) {
-      const auto [from, to] =
-          uses[0].forward ? std::pair{uses[0].lo, uses[0].hi} : std::pair{uses[0].hi, uses[0].lo};
-      if (!next.emplace(from, to).second) return std::nullopt;
-    }
+  for (const auto& [from, to] : unsortedBoundaryHalfEdges(tris))
+    if (!next.emplace(from, to).second) return std::nullopt;
   if (next.empty()) return std::nullopt;
   std::vector<PointId> loop{next.begin()->first};
   for (;;) {
