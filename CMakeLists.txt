@@ -37,6 +37,9 @@ target_include_directories(Eigen3::Eigen SYSTEM INTERFACE ${FRAGMESH_EIGEN_INCLU
 find_package(OpenMesh REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# oneTBB spreads the independent work within one piece (its cones' patches, its slice pairs, its
+# validators) over the cores; its work stealing shares them with pieces meshed in parallel.
+find_package(TBB REQUIRED)
 
 # Where the real CT data of ../shared/data lives; tests that need it skip when it is absent.
 set(FRAGMESH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the real CT test data")

@@ -1,7 +1,7 @@
 # Dependency direction (a violation is a link error, not a review comment):
 #   geometry   <- std, Eigen            (the data model every stage shares)
 #   phantom    <- geometry              (synthetic CT volumes, no ITK)
-#   mesh       <- geometry, OpenMesh    (mesh types, validators, export)
+#   mesh       <- geometry, OpenMesh, oneTBB (mesh types, validators, export)
 #   tetratree  <- geometry, nanoflann
 #   patches    <- tetratree, mesh
 #   sewing     <- patches, mesh

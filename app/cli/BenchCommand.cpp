@@ -179,7 +179,9 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--labels", flags->labels, "label map to use instead of segmenting");
   cmd->add_option("--json", flags->out, "JSON file to write the measurements to");
   cmd->add_option("--label", flags->labelsWanted, "only these labels (repeatable)");
-  cmd->add_option("--threads", flags->threads, "worker threads for the pieces (0 = all cores)")
+  cmd->add_option("--threads", flags->threads,
+                  "pieces meshed at once (0 = one per core); the work within a piece uses every "
+                  "core either way")
       ->capture_default_str();
   flags->params.add(*cmd);
   cmd->callback([flags] { runBench(*flags); });

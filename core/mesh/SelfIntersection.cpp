@@ -3,11 +3,14 @@
 #include "core/mesh/Predicates.h"
 #include "core/mesh/TriangleIntersection.h"
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/parallel_sort.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <thread>
 
 namespace fm {
 namespace {
@@ -58,14 +61,16 @@ class BoxTree {
       return v >= 0 && v < kCells ? static_cast<std::uint64_t>(v) : v >= kCells ? (1 << 21) - 1 : 0;
     };
     std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(items.size());
-    for (std::size_t k = 0; k < items.size(); ++k) {
-      const Box& b = boxes[items[k]];
-      const Vec3 q = (b.lo + b.hi - 2 * all.lo).cwiseProduct(scale);
-      keyed[k] = {
-          spreadBits(cell(q.x())) | spreadBits(cell(q.y())) << 1 | spreadBits(cell(q.z())) << 2,
-          items[k]};
-    }
-    std::sort(keyed.begin(), keyed.end());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, items.size()), [&](const auto& range) {
+      for (std::size_t k = range.begin(); k < range.end(); ++k) {
+        const Box& b = boxes[items[k]];
+        const Vec3 q = (b.lo + b.hi - 2 * all.lo).cwiseProduct(scale);
+        keyed[k] = {
+            spreadBits(cell(q.x())) | spreadBits(cell(q.y())) << 1 | spreadBits(cell(q.z())) << 2,
+            items[k]};
+      }
+    });
+    tbb::parallel_sort(keyed.begin(), keyed.end());  // keys with their items: a total order
     items_.resize(keyed.size());
     itemBoxes_.resize(keyed.size());
     for (std::size_t k = 0; k < keyed.size(); ++k) {
@@ -76,29 +81,20 @@ class BoxTree {
     build(0, static_cast<std::uint32_t>(items_.size()));
   }
 
-  /// Calls @p visit(i, j) for every pair of items whose boxes overlap, each pair once. On a
-  /// large tree the pairs within the root's left child go to @p visitLeft on a second thread
-  /// (about half the work: the pairs across the root's split are few), the rest to @p visit.
-  template <typename Visit, typename VisitLeft>
-  void overlappingPairs(Visit& visit, VisitLeft& visitLeft) const {
+  /// Calls @p visit(i, j) for every pair of items whose boxes overlap, each pair once, from
+  /// several threads at once on a large tree: the top levels' subtrees and the pairs across
+  /// their splits are tasks of their own.
+  template <typename Visit>
+  void overlappingPairs(const Visit& visit) const {
     if (nodes_.empty()) return;
-    const Node& root = nodes_[0];
     constexpr std::size_t kParallelItems = 4096;
-    if (root.count > 0 || items_.size() < kParallelItems ||
-        std::thread::hardware_concurrency() < 2) {
-      descend(0, 0, visit);
-      return;
-    }
-    std::thread left([&] { descend(root.left, root.left, visitLeft); });
-    descend(root.right, root.right, visit);
-    descend(root.left, root.right, visit);
-    left.join();
+    selfPairs(0, items_.size() < kParallelItems ? 0 : kTaskLevels, visit);
   }
 
   /// Calls @p visit(item, i) for every item i whose box overlaps @p box (an item outside the
   /// tree). A stack walk: queries from many threads or loops need no recursion.
   template <typename Visit>
-  void overlapping(const Box& box, std::uint32_t item, Visit& visit) const {
+  void overlapping(const Box& box, std::uint32_t item, const Visit& visit) const {
     if (nodes_.empty()) return;
     std::uint32_t stack[64];
     int top = 0;
@@ -119,6 +115,35 @@ class BoxTree {
 
  private:
   static constexpr std::uint32_t kLeafSize = 8;
+  static constexpr int kTaskLevels = 4;  // 3^4 tasks and more: enough to balance a few cores
+
+  template <typename Visit>
+  void selfPairs(std::uint32_t a, int levels, const Visit& visit) const {
+    const Node& n = nodes_[a];
+    if (levels == 0 || n.count > 0 || !n.fresh) {
+      descend(a, a, visit);
+      return;
+    }
+    tbb::parallel_invoke([&] { selfPairs(n.left, levels - 1, visit); },
+                         [&] { selfPairs(n.right, levels - 1, visit); },
+                         [&] { crossPairs(n.left, n.right, levels - 1, visit); });
+  }
+
+  template <typename Visit>
+  void crossPairs(std::uint32_t a, std::uint32_t b, int levels, const Visit& visit) const {
+    const Node &na = nodes_[a], &nb = nodes_[b];
+    if (levels == 0 || (na.count > 0 && nb.count > 0) || !na.box.overlaps(nb.box)) {
+      descend(a, b, visit);
+      return;
+    }
+    const bool splitA =
+        nb.count > 0 || (na.count == 0 && (na.box.hi - na.box.lo).squaredNorm() >=
+                                              (nb.box.hi - nb.box.lo).squaredNorm());
+    const Node& split = splitA ? na : nb;
+    const std::uint32_t other = splitA ? b : a;
+    tbb::parallel_invoke([&] { crossPairs(split.left, other, levels - 1, visit); },
+                         [&] { crossPairs(split.right, other, levels - 1, visit); });
+  }
 
   struct Node {
     Box box{Vec3::Zero(), Vec3::Zero()};
@@ -153,7 +178,7 @@ class BoxTree {
   }
 
   template <typename Visit>
-  void descend(std::uint32_t a, std::uint32_t b, Visit& visit) const {
+  void descend(std::uint32_t a, std::uint32_t b, const Visit& visit) const {
     const Node &na = nodes_[a], &nb = nodes_[b];
     if (!na.fresh && !nb.fresh) return;
     if (a == b) {
@@ -189,7 +214,7 @@ class BoxTree {
   }
 
   template <typename Visit>
-  void test(std::uint32_t k, std::uint32_t m, Visit& visit) const {  // positions in items_
+  void test(std::uint32_t k, std::uint32_t m, const Visit& visit) const {  // positions in items_
     const std::uint32_t i = items_[k], j = items_[m];
     if (std::max(i, j) < firstNew_) return;
     if (itemBoxes_[k].overlaps(itemBoxes_[m])) visit(std::min(i, j), std::max(i, j));
@@ -216,24 +241,28 @@ bool isDegenerate(std::span<const Vec3> positions, const Triangle& t) {
 
 std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
     std::span<const Vec3> positions, std::span<const Triangle> triangles, std::size_t firstNew) {
-  std::vector<std::uint32_t> live;
+  // Each triangle's box and whether it has an area (an exact test), in parallel.
   std::vector<Box> boxes(triangles.size(), Box{Vec3::Zero(), Vec3::Zero()});
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    if (isDegenerate(positions, triangles[i])) continue;
-    const Vec3 &a = positions[triangles[i][0]], &b = positions[triangles[i][1]],
-               &c = positions[triangles[i][2]];
-    boxes[i] = {a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
-    live.push_back(static_cast<std::uint32_t>(i));
-  }
-  std::vector<std::pair<std::size_t, std::size_t>> result, leftResult;
-  auto collector = [&](std::vector<std::pair<std::size_t, std::size_t>>& out) {
-    return [&positions, &triangles, &out](std::uint32_t i, std::uint32_t j) {
-      if (sameCorners(triangles[i], triangles[j])) return;
-      if (trianglesIntersect(positions, triangles[i], triangles[j])) out.emplace_back(i, j);
-    };
+  std::vector<char> degenerate(triangles.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size()), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i < range.end(); ++i) {
+      degenerate[i] = isDegenerate(positions, triangles[i]);
+      if (degenerate[i]) continue;
+      const Vec3 &a = positions[triangles[i][0]], &b = positions[triangles[i][1]],
+                 &c = positions[triangles[i][2]];
+      boxes[i] = {a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
+    }
+  });
+  std::vector<std::uint32_t> live;
+  live.reserve(triangles.size());
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    if (!degenerate[i]) live.push_back(static_cast<std::uint32_t>(i));
+  // The pairs found, per thread (they are few: the exact test discards nearly every candidate).
+  tbb::enumerable_thread_specific<std::vector<std::pair<std::size_t, std::size_t>>> found;
+  const auto visit = [&positions, &triangles, &found](std::uint32_t i, std::uint32_t j) {
+    if (sameCorners(triangles[i], triangles[j])) return;
+    if (trianglesIntersect(positions, triangles[i], triangles[j])) found.local().emplace_back(i, j);
   };
-  auto visit = collector(result);
-  auto visitLeft = collector(leftResult);
   // A few new triangles on a large surface (the sewing's repair rounds): a tree over the new
   // ones only, met by itself and then by each old triangle's box, instead of a tree over all.
   const auto fresh =
@@ -242,13 +271,15 @@ std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
   if (firstNew > 0 && 8 * fresh < live.size()) {
     const auto split = live.end() - static_cast<std::ptrdiff_t>(fresh);
     const BoxTree tree(boxes, std::vector<std::uint32_t>(split, live.end()));
-    tree.overlappingPairs(visit, visitLeft);
-    for (auto it = live.begin(); it != split; ++it) tree.overlapping(boxes[*it], *it, visit);
+    tree.overlappingPairs(visit);
+    tbb::parallel_for(std::size_t{0}, static_cast<std::size_t>(split - live.begin()),
+                      [&](std::size_t k) { tree.overlapping(boxes[live[k]], live[k], visit); });
   } else {
     const BoxTree tree(boxes, std::move(live), static_cast<std::uint32_t>(firstNew));
-    tree.overlappingPairs(visit, visitLeft);
+    tree.overlappingPairs(visit);
   }
-  result.insert(result.end(), leftResult.begin(), leftResult.end());
+  std::vector<std::pair<std::size_t, std::size_t>> result;
+  for (const auto& part : found) result.insert(result.end(), part.begin(), part.end());
   std::sort(result.begin(), result.end());
   return result;
 }

@@ -106,7 +106,11 @@ bool disjointIntersect(const Vec3 (&t)[3], const Vec3 (&u)[3]) {
 // exactly when a bounding ray of one sector lies in the other.
 bool sharedVertexIntersect(const Vec3& v, const Vec3& a, const Vec3& b, const Vec3& c,
                            const Vec3& d) {
-  if (orient3d(v, a, b, c) != 0 || orient3d(v, a, b, d) != 0) {
+  const int oc = orient3d(v, a, b, c), od = orient3d(v, a, b, d);
+  // c and d strictly on one side of the other's plane: the triangles meet at v alone (the
+  // common case on a surface, decided by the two orientations already needed).
+  if (oc * od > 0) return false;
+  if (oc != 0 || od != 0) {
     return segmentHitsTriangle(a, b, v, c, d) || segmentHitsTriangle(c, d, v, a, b);
   }
   const Plane2 pl{projectionAxis(v, a, b)};

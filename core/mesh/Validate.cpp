@@ -4,6 +4,7 @@
 #include "core/mesh/MeshConversion.h"
 #include "core/mesh/SelfIntersection.h"
 
+#include <tbb/task_group.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <bit>
@@ -333,6 +334,13 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
   r.verticesOffContours =
       static_cast<std::size_t>(std::unique(badIds.begin(), badIds.end()) - badIds.begin());
 
+  // The crossing search (the costliest check) as a task beside the rest, which it shares no
+  // state with.
+  tbb::task_group crossings;
+  if (options.selfIntersections) {
+    crossings.run([&] { r.selfIntersections = countSelfIntersections(positions, inRange); });
+    r.selfIntersectionsChecked = true;
+  }
   const EdgeTable table = buildEdgeTable(soup.triangles);
   const EdgeCounts edges = countEdges(table);
   r.boundaryEdges = edges.boundary;
@@ -348,10 +356,7 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
   r.volumeMm3 = signedVolume(positions, inRange);
   r.areaMm2 = surfaceArea(positions, inRange);
   r.coincidentVertices = countCoincidentVertices(positions, inRange);
-  if (options.selfIntersections) {
-    r.selfIntersections = countSelfIntersections(positions, inRange);
-    r.selfIntersectionsChecked = true;
-  }
+  crossings.wait();
   r.closed = r.triangles > 0 && r.boundaryEdges == 0;
   r.manifold = r.nonManifoldEdges == 0 && r.nonManifoldVertices == 0;
   r.outward = r.closed && r.manifold && r.inconsistentEdges == 0 && r.invertedComponents == 0 &&

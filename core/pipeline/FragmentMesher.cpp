@@ -3,6 +3,7 @@
 #include "core/patches/IsolatedRuns.h"
 #include "core/tetratree/EuclideanClusters.h"
 
+#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <chrono>
 
@@ -76,26 +77,37 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
                                                      : clusterOptionsFor(cloud_.frame).distanceMm;
   clusters_.clear();
   clusterLeaf_.clear();
-  for (NodeId leaf : tree_.leaves()) {
-    for (auto& cluster : euclideanClusters(cloud_, tree_.points(leaf), clusterDistanceMm_)) {
+  // Each leaf's clusters depend on its own points only: found in parallel, gathered in leaf order.
+  const std::vector<NodeId> leaves = tree_.leaves();
+  std::vector<std::vector<std::vector<PointId>>> perLeaf(leaves.size());
+  tbb::parallel_for(std::size_t{0}, leaves.size(), [&](std::size_t i) {
+    perLeaf[i] = euclideanClusters(cloud_, tree_.points(leaves[i]), clusterDistanceMm_);
+  });
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+    for (auto& cluster : perLeaf[i]) {
       clusters_.push_back(std::move(cluster));
-      clusterLeaf_.push_back(leaf);
+      clusterLeaf_.push_back(leaves[i]);
     }
-  }
   absorbedRuns_ = absorbIsolatedRuns(cloud_, clusters_, options.patches.isolatedRunMaxPoints).runs;
 }
 
 void FragmentMesher::buildPatches(const PipelineOptions& options) {
   patches_.clear();
   patchStats_ = {};
+  // Each cluster's patch depends on the cloud and the cluster only: built in parallel, gathered
+  // in cluster order, so the result is the same on any number of cores.
+  std::vector<Patch> built(clusters_.size());
+  std::vector<PatchStats> stats(clusters_.size());
+  tbb::parallel_for(std::size_t{0}, clusters_.size(), [&](std::size_t c) {
+    if (!clusters_[c].empty())
+      built[c] = buildPatch(cloud_, clusters_[c], options.patches, &stats[c]);
+  });
   for (std::size_t c = 0; c < clusters_.size(); ++c) {
     if (clusters_[c].empty()) continue;
-    PatchStats stats;
-    Patch patch = buildPatch(cloud_, clusters_[c], options.patches, &stats);
-    patchStats_.add(stats);
+    patchStats_.add(stats[c]);
     if (patches_.empty() || patches_.back().leaf != clusterLeaf_[c])
       patches_.push_back({clusterLeaf_[c], {}});
-    patches_.back().patches.push_back(std::move(patch));
+    patches_.back().patches.push_back(std::move(built[c]));
   }
 }
 

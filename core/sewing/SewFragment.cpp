@@ -13,6 +13,7 @@
 #include "core/sewing/MinAreaTriangulation.h"
 #include "core/sewing/SlabHoles.h"
 
+#include <tbb/parallel_for.h>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -361,8 +362,8 @@ class Sewer {
   /// Re-fills the seams and branches whose triangles stray (strayArea), on a clean soup, with
   /// their lobes and bays capped; see the definition.
   void polishStrayFans();
-  void planSlab(int k, const std::vector<std::uint32_t>& lower,
-                const std::vector<std::uint32_t>& upper);
+  /// Turns slice pair @p k's @p holes (findSlabHoles) into seam, ring and cap jobs.
+  void planSlab(int k, const std::vector<SlabHole>& holes);
   void runJob(const Job& job);
   bool fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                 std::vector<std::vector<PointId>>& polylines, bool& branched);
@@ -413,6 +414,8 @@ class Sewer {
   /// they share, or @p t repeats @p u's corners (a double cover), or @p t is degenerate (zero
   /// area: never a valid triangle). A degenerate @p u is the validators' to count.
   bool crosses(const Triangle& t, const Triangle& u) const;
+  /// The test of crosses(), not counted against a job's budget: safe from several threads.
+  bool conflicts(const Triangle& t, const Triangle& u) const;
   /// Fills of one job may recurse through nested saddles, each trying several bridges: past
   /// this many fillHole calls a job gives up (its hole is left for the fallback).
   std::size_t fillBudget_ = 0;
@@ -515,6 +518,10 @@ std::size_t Sewer::crossingsWithSlab(const std::vector<Triangle>& tris, int k, b
 
 bool Sewer::crosses(const Triangle& t, const Triangle& u) const {
   ++crossTests_;
+  return conflicts(t, u);
+}
+
+bool Sewer::conflicts(const Triangle& t, const Triangle& u) const {
   Triangle a = t, b = u;
   std::sort(a.begin(), a.end());
   std::sort(b.begin(), b.end());
@@ -614,7 +621,10 @@ void Sewer::prunePatches() {
   std::vector<Eigen::AlignedBox3d> boxes(all.size());
   for (std::size_t r = 0; r < all.size(); ++r)
     for (PointId v : all[r]) boxes[r].extend(positions_[v]);
-  for (std::vector<std::size_t>& members : perSlab) {
+  // The slice pairs in parallel: a triangle is in one slice pair's list only, so each sets its
+  // own triangles' marks.
+  tbb::parallel_for(std::size_t{0}, perSlab.size(), [&](std::size_t k) {
+    std::vector<std::size_t>& members = perSlab[k];
     std::sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
       return boxes[a].min().x() < boxes[b].min().x();
     });
@@ -623,9 +633,9 @@ void Sewer::prunePatches() {
         const std::size_t ra = members[a], rb = members[b];
         if (boxes[rb].min().x() > boxes[ra].max().x()) break;
         if (!boxes[ra].intersects(boxes[rb])) continue;
-        if (crosses(all[ra], all[rb])) bad[ra] = bad[rb] = 1;
+        if (conflicts(all[ra], all[rb])) bad[ra] = bad[rb] = 1;
       }
-  }
+  });
 
   // A wide triangle standing over bone or empty space (strays): a strip's end fan across a
   // thin bar to the far side of its own contour, or over a notch. Its far side is no surface.
@@ -715,11 +725,7 @@ std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const Po
   };
 }
 
-void Sewer::planSlab(int k, const std::vector<std::uint32_t>& lower,
-                     const std::vector<std::uint32_t>& upper) {
-  const std::vector<Triangle>& tris = slabTriangles_[k];
-  const std::vector<int>& owners = slabOwners_[k];
-  const std::vector<SlabHole> holes = findSlabHoles(cloud_, k, lower, upper, tris, owners);
+void Sewer::planSlab(int k, const std::vector<SlabHole>& holes) {
   std::vector<std::vector<PointId>> open, whole;
   std::vector<std::vector<int>> openPatches;
   for (const SlabHole& hole : holes) {
@@ -1841,12 +1847,23 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
     slabs.insert(k - 1);
     slabs.insert(k);
   }
+  // Each slice pair's holes depend on its own contours and patch triangles only: found in
+  // parallel, then planned in slice order.
   static const std::vector<std::uint32_t> kNone;
-  for (int k : slabs) {
-    auto lo = contoursBySlice.find(k), hi = contoursBySlice.find(k + 1);
-    planSlab(k, lo == contoursBySlice.end() ? kNone : lo->second,
-             hi == contoursBySlice.end() ? kNone : hi->second);
+  const std::vector<int> slabList(slabs.begin(), slabs.end());
+  for (int k : slabList) {  // every entry made here: the parallel loop only reads the maps
+    slabTriangles_[k];
+    slabOwners_[k];
   }
+  std::vector<std::vector<SlabHole>> holes(slabList.size());
+  tbb::parallel_for(std::size_t{0}, slabList.size(), [&](std::size_t i) {
+    const int k = slabList[i];
+    auto lo = contoursBySlice.find(k), hi = contoursBySlice.find(k + 1);
+    holes[i] = findSlabHoles(cloud_, k, lo == contoursBySlice.end() ? kNone : lo->second,
+                             hi == contoursBySlice.end() ? kNone : hi->second, slabTriangles_.at(k),
+                             slabOwners_.at(k));
+  });
+  for (std::size_t i = 0; i < slabList.size(); ++i) planSlab(slabList[i], holes[i]);
 
   // A contour capped on both sides has no partner on either adjacent slice: a flat sliver with
   // no volume, left out rather than closed by two coincident caps.

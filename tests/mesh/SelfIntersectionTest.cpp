@@ -197,6 +197,55 @@ TEST(SelfIntersection, BroadPhaseFindsEveryPair) {
   EXPECT_EQ(brute, selfIntersectingPairs(p, tris));
 }
 
+// Past a few thousand triangles the search splits into tasks over the tree's top levels and
+// gathers each thread's pairs: the same pairs as a scan of every pair, whole or from an index.
+TEST(SelfIntersection, ParallelSearchOfALargeSoupFindsEveryPair) {
+  constexpr int kSide = 18;
+  std::vector<Vec3> p;
+  for (int z = 0; z < kSide; ++z)
+    for (int y = 0; y < kSide; ++y)
+      for (int x = 0; x < kSide; ++x) p.emplace_back(x, y, z);
+  auto id = [](int x, int y, int z) { return static_cast<PointId>((z * kSide + y) * kSide + x); };
+  std::mt19937 rng(7);
+  std::vector<Triangle> tris;
+  while (tris.size() < 6000) {  // corners within one cell of each other: many touch or cross
+    const int x = static_cast<int>(rng() % (kSide - 1)), y = static_cast<int>(rng() % (kSide - 1)),
+              z = static_cast<int>(rng() % (kSide - 1));
+    Triangle t;
+    for (PointId& v : t)
+      v = id(x + static_cast<int>(rng() % 2), y + static_cast<int>(rng() % 2),
+             z + static_cast<int>(rng() % 2));
+    if (!isDegenerate(p, t)) tris.push_back(t);
+  }
+  auto boxesMeet = [&](const Triangle& a, const Triangle& b) {
+    for (int k = 0; k < 3; ++k) {
+      const double alo = std::min({p[a[0]][k], p[a[1]][k], p[a[2]][k]});
+      const double ahi = std::max({p[a[0]][k], p[a[1]][k], p[a[2]][k]});
+      const double blo = std::min({p[b[0]][k], p[b[1]][k], p[b[2]][k]});
+      const double bhi = std::max({p[b[0]][k], p[b[1]][k], p[b[2]][k]});
+      if (ahi < blo || bhi < alo) return false;
+    }
+    return true;
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> brute;
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (std::size_t j = i + 1; j < tris.size(); ++j) {
+      if (!boxesMeet(tris[i], tris[j])) continue;
+      std::array<PointId, 3> sa = tris[i], sb = tris[j];
+      std::sort(sa.begin(), sa.end());
+      std::sort(sb.begin(), sb.end());
+      if (sa != sb && trianglesIntersect(p, tris[i], tris[j])) brute.emplace_back(i, j);
+    }
+  ASSERT_GT(brute.size(), 1000u);
+  EXPECT_EQ(brute, selfIntersectingPairs(p, tris));
+  for (std::size_t from : {std::size_t{3000}, std::size_t{5900}}) {  // a tree over all; new only
+    std::vector<std::pair<std::size_t, std::size_t>> expected;
+    for (const auto& pair : brute)
+      if (pair.second >= from) expected.push_back(pair);
+    EXPECT_EQ(expected, selfIntersectingPairs(p, tris, from)) << "from " << from;
+  }
+}
+
 TEST(SelfIntersection, TouchingAtAPointOfAnEdgeCounts) {
   // Corner of one triangle on the interior of an edge of another, no index shared.
   const std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(4, 0, 0),  Vec3(0, 4, 0),
