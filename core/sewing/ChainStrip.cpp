@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace fm {
 namespace {
@@ -93,6 +94,18 @@ std::optional<std::vector<Triangle>> leastCostTiling(
   return std::vector<Triangle>(out.rbegin(), out.rend());
 }
 
+// A directed edge two triangles of @p tiles both use, if any.
+std::optional<std::pair<PointId, PointId>> repeatedHalfEdge(const std::vector<Triangle>& tiles) {
+  std::vector<std::pair<PointId, PointId>> halfEdges;
+  halfEdges.reserve(3 * tiles.size());
+  for (const Triangle& t : tiles)
+    for (int e = 0; e < 3; ++e) halfEdges.emplace_back(t[e], t[(e + 1) % 3]);
+  std::sort(halfEdges.begin(), halfEdges.end());
+  const auto twice = std::adjacent_find(halfEdges.begin(), halfEdges.end());
+  if (twice == halfEdges.end()) return std::nullopt;
+  return *twice;
+}
+
 }  // namespace
 
 std::optional<std::vector<Triangle>> tileChains(
@@ -109,13 +122,35 @@ std::optional<std::vector<Triangle>> tileChains(
   // there resolves as before, ties included, since the lower-chain predecessor is met first
   // in both.) The full search asks about all 2 n m candidates, each a crossing test against
   // the slab; most holes need none of them.
-  std::optional<std::vector<Triangle>> tiles =
-      leastCostTiling(cloud, lower, upper, edgeExists, nullptr);
+  // A chain that passes one point twice (a whole contour keyholed into the hole, a ring of two
+  // such contours) has two rungs per partner point that are one edge: a tiling that stays on
+  // one partner from the first pass to the second (a fan over the whole contour) uses that edge
+  // twice in each direction. Such a rung is avoided altogether and the tiling found again.
+  std::vector<std::pair<PointId, PointId>> avoided;
+  std::function<bool(PointId, PointId)> exists = edgeExists;
+  auto tile = [&](const std::function<double(const Triangle&)>& cost) {
+    std::optional<std::vector<Triangle>> tiles;
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      tiles = leastCostTiling(cloud, lower, upper, exists, cost);
+      if (!tiles) return tiles;
+      const std::optional<std::pair<PointId, PointId>> twice = repeatedHalfEdge(*tiles);
+      if (!twice) return tiles;
+      avoided.emplace_back(std::min(twice->first, twice->second),
+                           std::max(twice->first, twice->second));
+      exists = [&edgeExists, &avoided](PointId a, PointId b) {
+        const std::pair<PointId, PointId> rung{std::min(a, b), std::max(a, b)};
+        return std::find(avoided.begin(), avoided.end(), rung) != avoided.end() ||
+               (edgeExists && edgeExists(a, b));
+      };
+    }
+    return std::optional<std::vector<Triangle>>{};
+  };
+  std::optional<std::vector<Triangle>> tiles = tile(nullptr);
   if (!tiles || !extraCost) return tiles;  // blocked for area alone is blocked for any cost
   if (std::all_of(tiles->begin(), tiles->end(),
                   [&](const Triangle& t) { return extraCost(t) == 0.0; }))
     return tiles;
-  return leastCostTiling(cloud, lower, upper, edgeExists, extraCost);
+  return tile(extraCost);
 }
 
 }  // namespace fm

@@ -191,6 +191,32 @@ TEST(ChainStrip, AFreeLeastAreaTilingIsReturnedAfterAskingOnlyItsOwnTriangles) {
   EXPECT_EQ(*free, asked);
 }
 
+// A ring of two whole contours keyholed at their closest points (one above the other): both
+// chains pass their first point twice. Pelvis 002 with the contour tolerance has this one, a
+// kite of 4 points under a one-voxel diamond: the least-area tiling fanned the kite from one
+// diamond point and the diamond from the kite's first point, using their rung twice each way,
+// so the ring was refused and the two contours were capped apart as a shell of their own.
+TEST(ChainStrip, ARingOfTwoKeyholedContoursUsesEachRungOnce) {
+  static constexpr double kPixel = 0.748;
+  auto mm = [](std::vector<Vec2> grid) {
+    for (Vec2& p : grid) p *= kPixel;
+    return grid;
+  };
+  const PointCloud cloud = test::makeStackCloud(
+      {{0, mm({{2.5, 1.5}, {0, 1}, {2.5, 0.5}, {3, 1}})},   // ids 0-3, counter-clockwise
+       {1, mm({{0.5, 1.5}, {0, 1}, {0.5, 0.5}, {1, 1}})}},  // ids 4-7
+      {kPixel, kPixel, 0.8});
+  const std::vector<PointId> lower{1, 2, 3, 0, 1}, upper{5, 6, 7, 4, 5};
+  const auto tris = tileChains(cloud, lower, upper, nullptr, 1000);
+  ASSERT_TRUE(tris);
+  EXPECT_EQ(8u, tris->size());
+  // Manifold: the two contours' 8 edges are its boundary, the keyhole's rung is used once each
+  // way, every other rung once each way too.
+  EXPECT_EQ(0u, countNonManifoldEdges(*tris));
+  EXPECT_EQ(0u, countInconsistentEdges(*tris));
+  EXPECT_EQ(8u, countBoundaryEdges(*tris));
+}
+
 TEST(SlabHoles, GapBesideOnePatchIsOneLoopOfBothChainsAndItsRungs) {
   // Two octagons on slices 0 and 1 (ids 0..7 and 8..15); a patch sews lower 0..3 to upper 8..11.
   std::vector<Vec2> octagon;
