@@ -122,10 +122,13 @@ std::optional<std::vector<Triangle>> tileChains(
   // there resolves as before, ties included, since the lower-chain predecessor is met first
   // in both.) The full search asks about all 2 n m candidates, each a crossing test against
   // the slab; most holes need none of them.
+  //
   // A chain that passes one point twice (a whole contour keyholed into the hole, a ring of two
   // such contours) has two rungs per partner point that are one edge: a tiling that stays on
   // one partner from the first pass to the second (a fan over the whole contour) uses that edge
-  // twice in each direction. Such a rung is avoided altogether and the tiling found again.
+  // twice in each direction. Such a rung is avoided altogether and the tiling found again. (A
+  // chain edge used twice is no rung to avoid: that tiling is returned, for the caller's
+  // half-edge check to refuse.)
   std::vector<std::pair<PointId, PointId>> avoided;
   std::function<bool(PointId, PointId)> exists = edgeExists;
   auto tile = [&](const std::function<double(const Triangle&)>& cost) {
@@ -134,7 +137,7 @@ std::optional<std::vector<Triangle>> tileChains(
       tiles = leastCostTiling(cloud, lower, upper, exists, cost);
       if (!tiles) return tiles;
       const std::optional<std::pair<PointId, PointId>> twice = repeatedHalfEdge(*tiles);
-      if (!twice) return tiles;
+      if (!twice || cloud[twice->first].slice == cloud[twice->second].slice) return tiles;
       avoided.emplace_back(std::min(twice->first, twice->second),
                            std::max(twice->first, twice->second));
       exists = [&edgeExists, &avoided](PointId a, PointId b) {

@@ -18,7 +18,8 @@ namespace fm {
 /// Tiles the strip from rung (lower[0], upper[0]) to rung (lower.back(), upper.back()).
 /// Triangles are (L_i, L_{i+1}, U_j) and (U_{j+1}, U_j, L_i): outward in the (i, j, k) index
 /// frame when both chains run in contour (counter-clockwise) order, lower being slice k.
-/// Every chain edge is used once, the two end rungs once each.
+/// Every chain edge is used once, the two end rungs once each; where a chain passes a point
+/// twice (a keyhole), no rung is used twice in one direction.
 /// @param[in] cloud        positions (mm) of the ids
 /// @param[in] lower,upper  non-empty; not both of length 1
 /// @param[in] edgeExists   an interior rung (L_i, U_j) that this returns true for is avoided (it
