@@ -106,6 +106,13 @@ std::optional<std::pair<PointId, PointId>> repeatedHalfEdge(const std::vector<Tr
   return *twice;
 }
 
+// Whether @p chain passes one point twice (a keyhole's ends, a closed contour's first point).
+bool repeatsAPoint(std::span<const PointId> chain) {
+  std::vector<PointId> sorted(chain.begin(), chain.end());
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+}
+
 }  // namespace
 
 std::optional<std::vector<Triangle>> tileChains(
@@ -128,23 +135,25 @@ std::optional<std::vector<Triangle>> tileChains(
   // one partner from the first pass to the second (a fan over the whole contour) uses that edge
   // twice in each direction. Such a rung is avoided altogether and the tiling found again. (A
   // chain edge used twice is no rung to avoid: that tiling is returned, for the caller's
-  // half-edge check to refuse.)
+  // half-edge check to refuse.) Chains without a repeated point have no such rung: their
+  // tilings are not checked.
+  const bool passesAPointTwice = repeatsAPoint(lower) || repeatsAPoint(upper);
   std::vector<std::pair<PointId, PointId>> avoided;
-  std::function<bool(PointId, PointId)> exists = edgeExists;
+  const std::function<bool(PointId, PointId)> existsOrAvoided = [&](PointId a, PointId b) {
+    const std::pair<PointId, PointId> rung{std::min(a, b), std::max(a, b)};
+    return std::find(avoided.begin(), avoided.end(), rung) != avoided.end() ||
+           (edgeExists && edgeExists(a, b));
+  };
   auto tile = [&](const std::function<double(const Triangle&)>& cost) {
-    std::optional<std::vector<Triangle>> tiles;
+    if (!passesAPointTwice) return leastCostTiling(cloud, lower, upper, edgeExists, cost);
     for (int attempt = 0; attempt < 8; ++attempt) {
-      tiles = leastCostTiling(cloud, lower, upper, exists, cost);
+      std::optional<std::vector<Triangle>> tiles =
+          leastCostTiling(cloud, lower, upper, existsOrAvoided, cost);
       if (!tiles) return tiles;
       const std::optional<std::pair<PointId, PointId>> twice = repeatedHalfEdge(*tiles);
       if (!twice || cloud[twice->first].slice == cloud[twice->second].slice) return tiles;
       avoided.emplace_back(std::min(twice->first, twice->second),
                            std::max(twice->first, twice->second));
-      exists = [&edgeExists, &avoided](PointId a, PointId b) {
-        const std::pair<PointId, PointId> rung{std::min(a, b), std::max(a, b)};
-        return std::find(avoided.begin(), avoided.end(), rung) != avoided.end() ||
-               (edgeExists && edgeExists(a, b));
-      };
     }
     return std::optional<std::vector<Triangle>>{};
   };

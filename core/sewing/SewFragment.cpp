@@ -1850,18 +1850,19 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
   // Each slice pair's holes depend on its own contours and patch triangles only: found in
   // parallel, then planned in slice order.
   static const std::vector<std::uint32_t> kNone;
+  static const std::vector<Triangle> kNoTriangles;
+  static const std::vector<int> kNoOwners;
+  auto inMap = [](const auto& map, int k, const auto& none) -> decltype(none) {
+    const auto it = map.find(k);
+    return it == map.end() ? none : it->second;
+  };
   const std::vector<int> slabList(slabs.begin(), slabs.end());
-  for (int k : slabList) {  // every entry made here: the parallel loop only reads the maps
-    slabTriangles_[k];
-    slabOwners_[k];
-  }
   std::vector<std::vector<SlabHole>> holes(slabList.size());
   tbb::parallel_for(std::size_t{0}, slabList.size(), [&](std::size_t i) {
     const int k = slabList[i];
-    auto lo = contoursBySlice.find(k), hi = contoursBySlice.find(k + 1);
-    holes[i] = findSlabHoles(cloud_, k, lo == contoursBySlice.end() ? kNone : lo->second,
-                             hi == contoursBySlice.end() ? kNone : hi->second, slabTriangles_.at(k),
-                             slabOwners_.at(k));
+    holes[i] = findSlabHoles(
+        cloud_, k, inMap(contoursBySlice, k, kNone), inMap(contoursBySlice, k + 1, kNone),
+        inMap(slabTriangles_, k, kNoTriangles), inMap(slabOwners_, k, kNoOwners));
   });
   for (std::size_t i = 0; i < slabList.size(); ++i) planSlab(slabList[i], holes[i]);
 
