@@ -35,6 +35,17 @@ json gridJson(const HuImage& ct) {
           {"frame", "LPS"}};
 }
 
+/// Refuses two output options that name one file (the second write would replace the first).
+void refuseSameOutput(const std::string& a, const std::string& b, const char* flagA,
+                      const char* flagB) {
+  if (a.empty() || b.empty()) return;
+  std::error_code ec;
+  const fs::path pa = fs::weakly_canonical(a, ec), pb = fs::weakly_canonical(b, ec);
+  if (pa == pb || (fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec)))
+    throw InputError(std::string(flagA) + " and " + flagB + " both name '" + a +
+                     "'; give them different files");
+}
+
 void writeJson(const fs::path& path, const json& j, const std::vector<fs::path>& inputs) {
   writeFileAtomically(
       path, [&](std::ostream& out) { out << j.dump(1) << "\n"; }, inputs);
@@ -152,6 +163,7 @@ void addPhantomCommand(CLI::App& app) {
     if (!flags->size.empty()) o.size = {flags->size[0], flags->size[1], flags->size[2]};
     if (!flags->spacing.empty())
       o.spacingMm = Vec3(flags->spacing[0], flags->spacing[1], flags->spacing[2]);
+    refuseSameOutput(flags->out, flags->labelsOut, "--out", "--labels-out");
     const Phantom phantom = makePhantom(o);
     writeImage(*toItkImage(phantom.ct), flags->out);
     if (!flags->labelsOut.empty()) writeImage(*toItkImage(phantom.truth), flags->labelsOut);
@@ -175,6 +187,7 @@ void addSegmentCommand(CLI::App& app) {
   flags->params.add(*cmd, {Stage::Segmentation});
   cmd->callback([flags] {
     const PipelineOptions options = flags->params.options();
+    refuseSameOutput(flags->out, flags->report, "--out", "--report");
     Labelled l = labelStudy(flags->input, "", flags->series, options.segmentation);
     printFragments(l.fragments);
     json report = {{"source", flags->input},
@@ -196,8 +209,9 @@ void addSegmentCommand(CLI::App& app) {
                                   {"dice", m.dice}});
       }
     }
-    std::vector<fs::path> inputs = {flags->input};
-    if (!flags->truth.empty()) inputs.emplace_back(flags->truth);
+    std::vector<fs::path> inputs = inputFiles(flags->input, &l.source.study);
+    if (!flags->truth.empty())
+      for (const fs::path& f : inputFiles(flags->truth)) inputs.push_back(f);
     if (!flags->out.empty()) {
       refuseProtectedTarget(flags->out, inputs);
       writeImage(*l.labels, flags->out);
@@ -229,6 +243,10 @@ void addContoursCommand(CLI::App& app) {
     if (!flags->labels.empty()) inputs.emplace_back(flags->labels);
     refuseProtectedTarget(flags->out, inputs);
     Labelled l = labelStudy(flags->input, flags->labels, flags->series, options.segmentation);
+    inputs = inputFiles(flags->input, &l.source.study);
+    if (!flags->labels.empty())
+      for (const fs::path& f : inputFiles(flags->labels)) inputs.push_back(f);
+    refuseProtectedTarget(flags->out, inputs);
     const std::vector<FragmentContours> all = extractContours(*l.labels, options.contours);
     json j = {{"source", flags->input},
               {"frame", "LPS"},

@@ -73,19 +73,39 @@ void runMesh(const MeshFlags& flags) {
   if (!format)
     throw InputError("--format must be stl, ply, obj or vtp, not '" + flags.format + "'");
   if (flags.frame != "lps" && flags.frame != "ras") throw InputError("--frame must be lps or ras");
-  std::vector<fs::path> inputs = {flags.input};
-  if (!flags.labels.empty()) inputs.emplace_back(flags.labels);
   std::error_code ec;
   fs::create_directories(flags.out, ec);
   if (ec || !fs::is_directory(flags.out))
     throw IoError("cannot create the output folder '" + flags.out +
                   "': " + (ec ? ec.message() : "a file is in the way"));
+  // The report must not land on an export of this run (fragment-LLL-P.FORMAT in --out).
+  if (!flags.report.empty()) {
+    const fs::path report(flags.report);
+    const std::string name = report.filename().string();
+    std::error_code same;
+    const fs::path folder = report.has_parent_path() ? report.parent_path() : fs::path(".");
+    if (!fs::is_directory(folder, same))
+      throw IoError("cannot write the report '" + flags.report + "': folder '" + folder.string() +
+                    "' does not exist");
+    if (fs::is_directory(report, same))
+      throw IoError("cannot write the report '" + flags.report + "': it is a folder");
+    if (name.starts_with("fragment-") && name.ends_with("." + flags.format) &&
+        fs::exists(folder, same) && fs::exists(flags.out, same) &&
+        fs::equivalent(folder, flags.out, same))
+      throw InputError("--report '" + flags.report +
+                       "' has the name of a mesh this run exports to --out; choose another "
+                       "report name");
+  }
 
   LoadOptions load;
   if (!flags.series.empty()) load.seriesUid = flags.series;
   StudySource source = openStudy(flags.input, load);
   LabelImage::Pointer given;
   if (!flags.labels.empty()) given = loadLabelMap(flags.labels, source.study.ct.GetPointer());
+  std::vector<fs::path> inputs = inputFiles(flags.input, &source.study);
+  if (!flags.labels.empty())
+    for (const fs::path& f : inputFiles(flags.labels)) inputs.push_back(f);
+  if (!flags.report.empty()) refuseProtectedTarget(flags.report, inputs);
   Pipeline pipeline;
   pipeline.setStudy(source.study, given);
   pipeline.setOptions(options);

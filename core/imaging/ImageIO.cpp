@@ -208,6 +208,33 @@ void checkSameGrid(const Image& labels, const HuImage& reference, const fs::path
 
 }  // namespace
 
+std::vector<fs::path> inputFiles(const fs::path& path, const Study* study) {
+  std::vector<fs::path> files = {path};
+  if (study)
+    for (const DicomSeries& series : study->allSeries)
+      files.insert(files.end(), series.files.begin(), series.files.end());
+  const std::string ext = lowerExtension(path);
+  if ((ext == ".mhd" || ext == ".nhdr") && fs::is_regular_file(path)) {
+    // The header's one data file ("ElementDataFile = x.raw", "data file: x.raw"); LOCAL data,
+    // file lists and patterns name no single file.
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+      const bool meta = line.starts_with("ElementDataFile"),
+                 nrrd = line.starts_with("data file:") || line.starts_with("datafile:");
+      if (!meta && !nrrd) continue;
+      std::string name = line.substr(line.find(meta ? '=' : ':') + 1);
+      name.erase(0, name.find_first_not_of(" \t"));
+      while (!name.empty() && (name.back() == ' ' || name.back() == '\r')) name.pop_back();
+      if (!name.empty() && name != "LOCAL" && name.find(' ') == std::string::npos &&
+          name.find('%') == std::string::npos && !name.starts_with("LIST"))
+        files.push_back(fs::path(name).is_absolute() ? fs::path(name) : path.parent_path() / name);
+      break;
+    }
+  }
+  return files;
+}
+
 LabelImage::Pointer loadLabelMap(const fs::path& path, const HuImage* reference) {
   // Labels stored as 8- or 16-bit unsigned integers are read as they are: every value is a
   // label. Any other type goes through float and is checked voxel by voxel, at twice the

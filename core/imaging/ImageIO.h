@@ -53,6 +53,12 @@ LabelImage::Pointer loadLabelMap(const std::filesystem::path& path, const HuImag
 /// Min and max of an image's voxels.
 std::pair<float, float> valueRange(const HuImage& image);
 
+/// Every file the input @p path stands for, so that no output replaces one: the path itself,
+/// the data file a .mhd or .nhdr header names, and with @p study (loaded from @p path) every
+/// file of every DICOM series of its folder.
+std::vector<std::filesystem::path> inputFiles(const std::filesystem::path& path,
+                                              const Study* study = nullptr);
+
 /// Registers ITK's GDCM, NIfTI, NRRD and MetaImage readers and writers (idempotent).
 void registerImageIo();
 

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -100,6 +101,44 @@ TEST_F(Cli, NeverWritesOverAnInput) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.output.find("refusing to write"), std::string::npos) << r.output;
   EXPECT_EQ(fs::file_size(path("ct.nii.gz")), before);
+}
+
+// A file the input stands for but does not name: the raw data of a .mhd header, here with the
+// name an export would take in the same folder, and reports naming it or a mesh of the run.
+TEST_F(Cli, NeverWritesOverTheDataFileOfAHeaderNorAnExportOfTheRun) {
+  {
+    std::ofstream header(path("ct.mhd"));
+    header << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+              "ElementSpacing = 1 1 1\nDimSize = 40 40 20\nElementType = MET_SHORT\n"
+              "ElementDataFile = fragment-001-0.stl\n";
+    std::ofstream raw(path("fragment-001-0.stl"), std::ios::binary);
+    for (int z = 0; z < 20; ++z)
+      for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) {
+          const int d2 = (z - 10) * (z - 10) + (y - 20) * (y - 20) + (x - 20) * (x - 20);
+          const std::int16_t v = d2 <= 64 ? 1000 : 0;
+          raw.write(reinterpret_cast<const char*>(&v), sizeof v);
+        }
+  }
+  const auto before = fs::file_size(path("fragment-001-0.stl"));
+  Result r = cli("mesh " + path("ct.mhd") + " --quiet --min-fragment 0 --out " + dir_.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("refusing to write"), std::string::npos) << r.output;
+  EXPECT_EQ(fs::file_size(path("fragment-001-0.stl")), before);
+  r = cli("mesh " + path("ct.mhd") + " --quiet --min-fragment 0 --out " + path("out") +
+          " --report " + path("fragment-001-0.stl"));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(fs::file_size(path("fragment-001-0.stl")), before);
+  EXPECT_FALSE(fs::exists(path("out/fragment-001-0.stl")));  // refused before any meshing
+
+  r = cli("mesh phantom:patella --quiet --out " + path("o") + " --report " +
+          path("o/fragment-001-0.stl"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("choose another report name"), std::string::npos) << r.output;
+  r = cli("phantom --size 40 40 24 --out " + path("p.mha") + " --labels-out " + path("p.mha"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find("give them different files"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(path("p.mha")));
 }
 
 }  // namespace
