@@ -2,6 +2,7 @@
 
 #include "core/geometry/Error.h"
 #include "core/imaging/DicomSeriesReader.h"
+#include "core/imaging/FileChecks.h"
 #include "core/imaging/MemoryGuard.h"
 
 #include <itkGDCMImageIOFactory.h>
@@ -70,6 +71,7 @@ itk::ImageIOBase::Pointer readHeader(const fs::path& path) {
   if (std::find(known.begin(), known.end(), ext) == known.end())
     throw InputError("'" + path.string() + "' is not a supported volume file (extension '" + ext +
                      "'); give a DICOM folder or a .nii, .nii.gz, .nrrd, .nhdr, .mha or .mhd file");
+  checkVolumeFile(path);  // before ITK: it aborts on a NaN orientation, accepts a short file
   itk::ImageIOBase::Pointer io = itk::ImageIOFactory::CreateImageIO(
       path.c_str(), itk::ImageIOFactory::IOFileModeEnum::ReadMode);
   if (!io)

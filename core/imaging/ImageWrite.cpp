@@ -1,6 +1,7 @@
 #include "core/imaging/ImageWrite.h"
 
 #include "core/geometry/Error.h"
+#include "core/imaging/FileChecks.h"
 #include "core/imaging/ImageIO.h"
 
 #include <itkImageFileWriter.h>
@@ -39,6 +40,16 @@ void writeAtomically(const Image& image, const fs::path& path) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
     throw IoError("cannot write '" + path.string() + "': " + e.GetDescription());
+  }
+  // ITK's NIfTI and MetaImage writers do not report a short write (a full disk): the file
+  // written is read back for what its header promises before it may replace anything.
+  try {
+    checkVolumeFile(tmp);
+  } catch (const InputError&) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw IoError("cannot write '" + path.string() +
+                  "': the file came out incomplete (is the disk full?); nothing was replaced");
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -287,6 +288,39 @@ std::vector<Case> cases() {
        },
        "has no series"},
       {"missing subcommand", [](const fs::path&) { return std::string(); }, "subcommand"},
+      // ITK reads these without an error (a short gzip stream, a short compressed MetaImage
+      // block), or aborts the process on them (a NaN in a NIfTI orientation).
+      {"truncated .nii.gz",
+       [](const fs::path& d) {
+         run("phantom --size 40 40 24 --out " + (d / "ct.nii.gz").string());
+         fs::resize_file(d / "ct.nii.gz", fs::file_size(d / "ct.nii.gz") / 2);
+         return "info " + (d / "ct.nii.gz").string();
+       },
+       "truncated"},
+      {"truncated compressed .mha",
+       [](const fs::path& d) {
+         run("phantom --size 40 40 24 --out " + (d / "ct.mha").string());
+         fs::resize_file(d / "ct.mha", fs::file_size(d / "ct.mha") / 2);
+         return "info " + (d / "ct.mha").string();
+       },
+       "truncated"},
+      {"NaN in a NIfTI orientation",
+       [](const fs::path& d) {
+         run("phantom --size 40 40 24 --out " + (d / "ct.nii").string());
+         std::fstream f(d / "ct.nii", std::ios::in | std::ios::out | std::ios::binary);
+         const std::int16_t sformCode = 1;
+         const float srow[4] = {1, 0, 0, std::nanf("")};
+         f.seekp(254);
+         f.write(reinterpret_cast<const char*>(&sformCode), sizeof sformCode);
+         f.seekp(280);
+         f.write(reinterpret_cast<const char*>(srow), sizeof srow);
+         return "info " + (d / "ct.nii").string();
+       },
+       "NaN or infinite"},
+      // ITK's MetaImage writer does not report a short write: the file is read back.
+      {"full disk while writing a volume",
+       [](const fs::path& d) { return "phantom --size 64 64 40 --out " + (d / "p.mha").string(); },
+       "came out incomplete", 1, "trap '' XFSZ; ulimit -f 20; "},
   };
 }
 
@@ -315,7 +349,7 @@ TEST_P(MalformedInput, FailsCleanlyWithAMessage) {
   // export leaves no mesh file at all.
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().find(".part"), std::string::npos) << e.path();
-    if (c.name == "full disk while exporting") {
+    if (c.name == "full disk while exporting" || c.name == "full disk while writing a volume") {
       EXPECT_FALSE(e.is_regular_file()) << e.path();
     }
   }
