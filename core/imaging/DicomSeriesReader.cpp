@@ -8,10 +8,19 @@
 #include <itkImageSeriesReader.h>
 #include <itkMetaDataObject.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <numbers>
 #include <sstream>
+#include <thread>
 
 namespace fm {
 namespace fs = std::filesystem;
@@ -46,10 +55,75 @@ itk::GDCMImageIO::Pointer headerOf(const std::string& file) {
   return io;
 }
 
+/// Whether @p work kills the process: it is run in a child process first. Debian's GDCM is built
+/// with its assertions on, and some damaged files (a "DICM" marker with nothing after it, a file
+/// cut inside its first elements) make its reader abort the whole program instead of failing.
+/// A child that cannot be started, or that is still running after a minute (a lock held by
+/// another thread at the fork), gives false: the work then runs in-process as before.
+bool crashesInAChild(const std::function<void()>& work) {
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, STDERR_FILENO);
+    try {
+      work();
+    } catch (...) {
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  auto pause = std::chrono::microseconds(200);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      return false;
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(20000));
+  }
+  return WIFSIGNALED(status);
+}
+
+/// Refuses a folder holding a file that makes GDCM abort, naming the files.
+void refuseFilesThatCrashGdcm(const fs::path& folder) {
+  const auto scan = [&folder] {
+    auto names = itk::GDCMSeriesFileNames::New();
+    names->SetUseSeriesDetails(true);
+    names->SetDirectory(folder.string());
+    for (const std::string& uid : names->GetSeriesUIDs()) names->GetFileNames(uid);
+  };
+  if (!crashesInAChild(scan)) return;
+  std::vector<std::string> bad;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
+    if (!e.is_regular_file()) continue;
+    const std::string file = e.path().string();
+    if (crashesInAChild([&file] {
+          auto io = itk::GDCMImageIO::New();
+          if (!io->CanReadFile(file.c_str())) return;
+          io->SetFileName(file);
+          io->ReadImageInformation();
+        }))
+      bad.push_back(e.path().filename().string());
+  }
+  std::string names;
+  for (std::size_t i = 0; i < bad.size() && i < 3; ++i) names += (i ? ", '" : "'") + bad[i] + "'";
+  if (bad.size() > 3) names += " and " + std::to_string(bad.size() - 3) + " more";
+  throw InputError("folder '" + folder.string() + "' holds " +
+                   (bad.empty() ? std::string("a damaged DICOM file")
+                                : std::to_string(bad.size()) + " damaged DICOM file" +
+                                      (bad.size() > 1 ? "s (" : " (") + names + ")") +
+                   " that the DICOM library cannot read (truncated?); remove or replace " +
+                   (bad.size() == 1 ? "it" : "them") + " and open the folder again");
+}
+
 }  // namespace
 
 std::vector<DicomSeries> listDicomSeries(const fs::path& folder) {
   if (!fs::is_directory(folder)) throw InputError("'" + folder.string() + "' is not a folder");
+  refuseFilesThatCrashGdcm(folder);
   auto names = itk::GDCMSeriesFileNames::New();
   names->SetUseSeriesDetails(true);  // split a series that mixes orientations or sizes
   names->SetDirectory(folder.string());

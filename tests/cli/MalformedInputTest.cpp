@@ -96,6 +96,14 @@ std::vector<Case> cases() {
          return "info " + (d / "bad").string();
        },
        "DICOM"},
+      // GDCM aborts the process on it (an assertion) unless it is read in a child first.
+      {"DICOM marker with nothing after it",
+       [](const fs::path& d) {
+         fs::create_directory(d / "cut");
+         writeText(d / "cut" / "x.dcm", std::string(128, '\0') + "DICM");
+         return "info " + (d / "cut").string();
+       },
+       "damaged DICOM file ('x.dcm')"},
       {"empty .nii file",
        [](const fs::path& d) {
          writeText(d / "z.nii", "");
