@@ -248,6 +248,15 @@ void addContoursCommand(CLI::App& app) {
       for (const fs::path& f : inputFiles(flags->labels)) inputs.push_back(f);
     refuseProtectedTarget(flags->out, inputs);
     const std::vector<FragmentContours> all = extractContours(*l.labels, options.contours);
+    if (all.empty() && !flags->labelsWanted.empty()) {
+      std::string present;
+      for (const FragmentInfo& f : l.fragments)
+        present += (present.empty() ? "" : ", ") + std::to_string(f.label);
+      throw InputError(
+          "none of the labels asked for (--label) has a piece to contour; the "
+          "study's labels are " +
+          (present.empty() ? std::string("none") : present));
+    }
     json j = {{"source", flags->input},
               {"frame", "LPS"},
               {"unit", "mm"},

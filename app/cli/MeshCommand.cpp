@@ -223,7 +223,9 @@ void runMesh(const MeshFlags& flags) {
     writeFileAtomically(
         flags.report, [&](std::ostream& out) { out << report.dump(1) << "\n"; }, inputs);
   if (!allValid)
-    throw PartialResult("some pieces failed validation and were not exported (see the report)");
+    throw PartialResult(
+        std::string("some pieces failed validation and were not exported") +
+        (flags.report.empty() ? " (give --report FILE.json to see why)" : " (see the report)"));
 }
 
 }  // namespace

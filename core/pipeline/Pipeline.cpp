@@ -82,6 +82,24 @@ void Pipeline::extract() {
     for (const PieceProblem& p : problems_)
       msg += "\n  label " + std::to_string(p.label) + " piece " + std::to_string(p.piece) + ": " +
              p.message;
+    if (problems_.empty()) {
+      // No piece reached the contours: the labels asked for are not there, or every piece is
+      // under the smallest piece meshed.
+      std::string present;
+      for (std::size_t i = 0; i < labelInfo_.size() && i < 12; ++i)
+        present += (i ? ", " : "") + std::to_string(labelInfo_[i].label);
+      if (labelInfo_.size() > 12) present += ", ...";
+      bool asked = false;
+      for (int label : options_.contours.labels)
+        for (const FragmentInfo& f : labelInfo_) asked = asked || f.label == label;
+      if (!options_.contours.labels.empty() && !asked)
+        msg += " none of the labels asked for is in the label map (it holds " + present +
+               "); choose among those";
+      else
+        msg += " every piece is smaller than " + std::to_string(options_.contours.minPieceVoxels) +
+               " voxels (one-voxel specks, not bone to plan on); check the segmentation or the "
+               "label map";
+    }
     throw InputError(msg);
   }
 }

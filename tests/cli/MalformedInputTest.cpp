@@ -296,6 +296,14 @@ std::vector<Case> cases() {
        },
        "has no series"},
       {"missing subcommand", [](const fs::path&) { return std::string(); }, "subcommand"},
+      {"contours of a label the study lacks",
+       [](const fs::path& d) {
+         return "contours phantom:patella --label 99 --out " + (d / "c.json").string();
+       },
+       "none of the labels asked for"},
+      {"bench of a label the study lacks",
+       [](const fs::path&) { return std::string("bench phantom:patella --label 99"); },
+       "none of the labels asked for is in the label map (it holds 1)"},
       // ITK reads these without an error (a short gzip stream, a short compressed MetaImage
       // block), or aborts the process on them (a NaN in a NIfTI orientation).
       {"truncated .nii.gz",
