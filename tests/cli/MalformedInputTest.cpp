@@ -54,6 +54,13 @@ void writeNrrd(const fs::path& p, const std::string& sizes, const std::string& s
   writeText(p, header + data);
 }
 
+/// `info` of the first half of a phantom CT written to @p file (the format by its extension).
+std::string infoOfHalf(const fs::path& file) {
+  run("phantom --size 40 40 24 --out " + file.string());
+  fs::resize_file(file, fs::file_size(file) / 2);
+  return "info " + file.string();
+}
+
 struct Case {
   std::string name;
   std::function<std::string(const fs::path& dir)> make;  ///< builds the input, returns CLI args
@@ -306,19 +313,9 @@ std::vector<Case> cases() {
        "none of the labels asked for is in the label map (it holds 1)"},
       // ITK reads these without an error (a short gzip stream, a short compressed MetaImage
       // block), or aborts the process on them (a NaN in a NIfTI orientation).
-      {"truncated .nii.gz",
-       [](const fs::path& d) {
-         run("phantom --size 40 40 24 --out " + (d / "ct.nii.gz").string());
-         fs::resize_file(d / "ct.nii.gz", fs::file_size(d / "ct.nii.gz") / 2);
-         return "info " + (d / "ct.nii.gz").string();
-       },
+      {"truncated .nii.gz", [](const fs::path& d) { return infoOfHalf(d / "ct.nii.gz"); },
        "truncated"},
-      {"truncated compressed .mha",
-       [](const fs::path& d) {
-         run("phantom --size 40 40 24 --out " + (d / "ct.mha").string());
-         fs::resize_file(d / "ct.mha", fs::file_size(d / "ct.mha") / 2);
-         return "info " + (d / "ct.mha").string();
-       },
+      {"truncated compressed .mha", [](const fs::path& d) { return infoOfHalf(d / "ct.mha"); },
        "truncated"},
       {"NaN in a NIfTI orientation",
        [](const fs::path& d) {
