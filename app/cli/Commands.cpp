@@ -6,6 +6,7 @@
 #include "core/imaging/ContourExtraction.h"
 #include "core/imaging/GridConversion.h"
 #include "core/imaging/ImageWrite.h"
+#include "core/imaging/MemoryGuard.h"
 #include "core/imaging/Segmentation.h"
 #include "core/phantom/Phantom.h"
 #include "core/pipeline/StudySource.h"
@@ -164,6 +165,14 @@ void addPhantomCommand(CLI::App& app) {
     if (!flags->spacing.empty())
       o.spacingMm = Vec3(flags->spacing[0], flags->spacing[1], flags->spacing[2]);
     refuseSameOutput(flags->out, flags->labelsOut, "--out", "--labels-out");
+    // The CT (float), its true labels and the CT's copy for the writer, before any is made: a
+    // grid past the machine's memory is refused instead of ending in the kernel's OOM killer.
+    const std::uint64_t voxels = std::uint64_t(std::max(o.size[0], 0)) *
+                                 std::uint64_t(std::max(o.size[1], 0)) *
+                                 std::uint64_t(std::max(o.size[2], 0));
+    checkMemory(voxels * (2 * sizeof(float) + sizeof(std::uint16_t)), 0,
+                "phantom of " + std::to_string(o.size[0]) + " x " + std::to_string(o.size[1]) +
+                    " x " + std::to_string(o.size[2]) + " voxels (choose a smaller --size)");
     const Phantom phantom = makePhantom(o);
     writeImage(*toItkImage(phantom.ct), flags->out);
     if (!flags->labelsOut.empty()) writeImage(*toItkImage(phantom.truth), flags->labelsOut);

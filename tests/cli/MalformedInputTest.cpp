@@ -308,6 +308,11 @@ std::vector<Case> cases() {
          return "contours phantom:patella --label 99 --out " + (d / "c.json").string();
        },
        "none of the labels asked for"},
+      {"phantom past the machine's memory",
+       [](const fs::path& d) {
+         return "phantom --size 20000 20000 1000 --out " + (d / "p.mha").string();
+       },
+       "choose a smaller --size"},
       {"bench of a label the study lacks",
        [](const fs::path&) { return std::string("bench phantom:patella --label 99"); },
        "none of the labels asked for is in the label map (it holds 1)"},
