@@ -165,11 +165,9 @@ void runBench(const BenchFlags& flags) {
   std::printf("peak memory %.0f MiB = %.2fx the input volume (%.0f MiB as float)\n",
               peakRssBytes() / 1048576, peakRssBytes() / inputBytes, inputBytes / 1048576);
   if (!flags.out.empty()) {
-    std::vector<fs::path> inputs = inputFiles(flags.input, &source.study);
-    if (!flags.labels.empty())
-      for (const fs::path& f : inputFiles(flags.labels)) inputs.push_back(f);
     writeFileAtomically(
-        flags.out, [&](std::ostream& out) { out << j.dump(1) << "\n"; }, inputs);
+        flags.out, [&](std::ostream& out) { out << j.dump(1) << "\n"; },
+        inputFiles(flags.input, &source.study, flags.labels));
   }
 }
 

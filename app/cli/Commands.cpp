@@ -39,10 +39,7 @@ json gridJson(const HuImage& ct) {
 /// Refuses two output options that name one file (the second write would replace the first).
 void refuseSameOutput(const std::string& a, const std::string& b, const char* flagA,
                       const char* flagB) {
-  if (a.empty() || b.empty()) return;
-  std::error_code ec;
-  const fs::path pa = fs::weakly_canonical(a, ec), pb = fs::weakly_canonical(b, ec);
-  if (pa == pb || (fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec)))
+  if (!a.empty() && !b.empty() && sameFile(a, b))
     throw InputError(std::string(flagA) + " and " + flagB + " both name '" + a +
                      "'; give them different files");
 }
@@ -218,9 +215,7 @@ void addSegmentCommand(CLI::App& app) {
                                   {"dice", m.dice}});
       }
     }
-    std::vector<fs::path> inputs = inputFiles(flags->input, &l.source.study);
-    if (!flags->truth.empty())
-      for (const fs::path& f : inputFiles(flags->truth)) inputs.push_back(f);
+    const std::vector<fs::path> inputs = inputFiles(flags->input, &l.source.study, flags->truth);
     if (!flags->out.empty()) {
       refuseProtectedTarget(flags->out, inputs);
       writeImage(*l.labels, flags->out);
@@ -252,10 +247,8 @@ void addContoursCommand(CLI::App& app) {
     if (!flags->labels.empty()) inputs.emplace_back(flags->labels);
     refuseProtectedTarget(flags->out, inputs);
     Labelled l = labelStudy(flags->input, flags->labels, flags->series, options.segmentation);
-    inputs = inputFiles(flags->input, &l.source.study);
-    if (!flags->labels.empty())
-      for (const fs::path& f : inputFiles(flags->labels)) inputs.push_back(f);
-    refuseProtectedTarget(flags->out, inputs);
+    inputs = inputFiles(flags->input, &l.source.study, flags->labels);
+    refuseProtectedTarget(flags->out, inputs);  // now with the files the input stands for
     const std::vector<FragmentContours> all = extractContours(*l.labels, options.contours);
     if (all.empty() && !flags->labelsWanted.empty()) {
       std::string present;

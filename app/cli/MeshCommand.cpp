@@ -90,8 +90,7 @@ void runMesh(const MeshFlags& flags) {
     if (fs::is_directory(report, same))
       throw IoError("cannot write the report '" + flags.report + "': it is a folder");
     if (name.starts_with("fragment-") && name.ends_with("." + flags.format) &&
-        fs::exists(folder, same) && fs::exists(flags.out, same) &&
-        fs::equivalent(folder, flags.out, same))
+        sameFile(folder, flags.out))
       throw InputError("--report '" + flags.report +
                        "' has the name of a mesh this run exports to --out; choose another "
                        "report name");
@@ -102,9 +101,7 @@ void runMesh(const MeshFlags& flags) {
   StudySource source = openStudy(flags.input, load);
   LabelImage::Pointer given;
   if (!flags.labels.empty()) given = loadLabelMap(flags.labels, source.study.ct.GetPointer());
-  std::vector<fs::path> inputs = inputFiles(flags.input, &source.study);
-  if (!flags.labels.empty())
-    for (const fs::path& f : inputFiles(flags.labels)) inputs.push_back(f);
+  const std::vector<fs::path> inputs = inputFiles(flags.input, &source.study, flags.labels);
   if (!flags.report.empty()) refuseProtectedTarget(flags.report, inputs);
   Pipeline pipeline;
   pipeline.setStudy(source.study, given);

@@ -108,13 +108,15 @@ void syncFolder(const fs::path& target) {
 
 }  // namespace
 
+bool sameFile(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return (fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec)) ||
+         canonicalOrSelf(a) == canonicalOrSelf(b);
+}
+
 void refuseProtectedTarget(const fs::path& target, const std::vector<fs::path>& protectedPaths) {
-  const fs::path canonicalTarget = canonicalOrSelf(target);
   for (const fs::path& p : protectedPaths) {
-    std::error_code ec;
-    const bool sameFile =
-        fs::exists(target, ec) && fs::exists(p, ec) && fs::equivalent(target, p, ec);
-    if (sameFile || canonicalOrSelf(p) == canonicalTarget) {
+    if (sameFile(target, p)) {
       throw InputError("refusing to write " + target.string() + ": it is the input file " +
                        p.string() + "; choose another output name");
     }

@@ -30,6 +30,10 @@ struct AtomicWriteOptions {
 void writeFileAtomically(const std::filesystem::path& target, std::string_view bytes,
                          const AtomicWriteOptions& options = {});
 
+/// Whether @p a and @p b name one file: the same file when both exist (hard links, symlinks),
+/// or the same canonical path ("./a/../ct.nii").
+bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b);
+
 /// @throws InputError when @p target names the same file as one of @p protectedPaths.
 void refuseProtectedTarget(const std::filesystem::path& target,
                            const std::vector<std::filesystem::path>& protectedPaths);

@@ -128,26 +128,18 @@ void checkFinite(const HuImage& image, const fs::path& path) {
                      " NaN or infinite voxels; repair or re-export the volume");
 }
 
+/// @p io: the header, when the caller has read it already (each read checks the whole file).
 template <typename Image>
-typename Image::Pointer readVolume(const fs::path& path, const LoadOptions& options) {
+typename Image::Pointer readVolume(const fs::path& path, const LoadOptions& options,
+                                   itk::ImageIOBase::Pointer io = nullptr) {
   if (!fs::exists(path)) throw InputError("'" + path.string() + "' does not exist");
   if (!fs::is_regular_file(path)) throw InputError("'" + path.string() + "' is not a regular file");
-  auto io = readHeader(path);
+  if (!io) io = readHeader(path);
   checkGeometry(*io, path);
   std::uint64_t voxels = 1;
   for (unsigned d = 0; d < 3; ++d) voxels *= io->GetDimensions(d);
   checkMemory(voxels * sizeof(typename Image::PixelType), options.maxBytes, path.string());
-  // A header that promises more voxels than the file holds (truncated, or a lying header) is
-  // refused before the reader allocates the buffer. Only plain .nii is checked here: compressed
-  // and detached-data formats fail in the reader with an ITK message instead.
-  if (lowerExtension(path) == ".nii") {
-    constexpr std::uint64_t kNiftiHeaderBytes = 352;  // NIfTI-1 header + extension flag
-    const std::uint64_t need = kNiftiHeaderBytes + voxels * io->GetComponentSize();
-    if (fs::file_size(path) < need)
-      throw InputError("'" + path.string() + "' is truncated: its header describes " +
-                       std::to_string(need) + " bytes of voxels but the file holds only " +
-                       std::to_string(fs::file_size(path)));
-  }
+  // A header promising more voxels than the file holds was refused by readHeader's file checks.
   auto reader = itk::ImageFileReader<Image>::New();
   reader->SetFileName(path.string());
   reader->SetImageIO(io);
@@ -210,8 +202,10 @@ void checkSameGrid(const Image& labels, const HuImage& reference, const fs::path
 
 }  // namespace
 
-std::vector<fs::path> inputFiles(const fs::path& path, const Study* study) {
-  std::vector<fs::path> files = {path};
+std::vector<fs::path> inputFiles(const fs::path& path, const Study* study,
+                                 const fs::path& alongside) {
+  std::vector<fs::path> files = alongside.empty() ? std::vector<fs::path>{} : inputFiles(alongside);
+  files.push_back(path);
   if (study)
     for (const DicomSeries& series : study->allSeries)
       files.insert(files.end(), series.files.begin(), series.files.end());
@@ -241,16 +235,18 @@ LabelImage::Pointer loadLabelMap(const fs::path& path, const HuImage* reference)
   // Labels stored as 8- or 16-bit unsigned integers are read as they are: every value is a
   // label. Any other type goes through float and is checked voxel by voxel, at twice the
   // memory of the label image (a 320 M-voxel map: 1.2 GiB more at the study's peak).
+  itk::ImageIOBase::Pointer header;
   if (fs::is_regular_file(path)) {
-    const itk::IOComponentEnum type = readHeader(path)->GetComponentType();
+    header = readHeader(path);
+    const itk::IOComponentEnum type = header->GetComponentType();
     if (type == itk::IOComponentEnum::UCHAR || type == itk::IOComponentEnum::USHORT) {
-      LabelImage::Pointer labels = readVolume<LabelImage>(path, {});
+      LabelImage::Pointer labels = readVolume<LabelImage>(path, {}, header);
       if (reference) checkSameGrid(*labels, *reference, path);
       return labels;
     }
   }
   using FloatImage = itk::Image<float, 3>;
-  FloatImage::Pointer raw = readVolume<FloatImage>(path, {});
+  FloatImage::Pointer raw = readVolume<FloatImage>(path, {}, header);
   if (reference) checkSameGrid(*raw, *reference, path);
   auto labels = LabelImage::New();
   labels->CopyInformation(raw);

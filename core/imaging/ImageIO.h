@@ -55,9 +55,10 @@ std::pair<float, float> valueRange(const HuImage& image);
 
 /// Every file the input @p path stands for, so that no output replaces one: the path itself,
 /// the data file a .mhd or .nhdr header names, and with @p study (loaded from @p path) every
-/// file of every DICOM series of its folder.
+/// file of every DICOM series of its folder; then the same of @p alongside (a label map), if any.
 std::vector<std::filesystem::path> inputFiles(const std::filesystem::path& path,
-                                              const Study* study = nullptr);
+                                              const Study* study = nullptr,
+                                              const std::filesystem::path& alongside = {});
 
 /// Registers ITK's GDCM, NIfTI, NRRD and MetaImage readers and writers (idempotent).
 void registerImageIo();
