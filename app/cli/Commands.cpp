@@ -162,6 +162,8 @@ void addPhantomCommand(CLI::App& app) {
     if (!flags->spacing.empty())
       o.spacingMm = Vec3(flags->spacing[0], flags->spacing[1], flags->spacing[2]);
     refuseSameOutput(flags->out, flags->labelsOut, "--out", "--labels-out");
+    checkImageTarget(flags->out);
+    if (!flags->labelsOut.empty()) checkImageTarget(flags->labelsOut);
     // The CT (float), its true labels and the CT's copy for the writer, before any is made: a
     // grid past the machine's memory is refused instead of ending in the kernel's OOM killer.
     const std::uint64_t voxels = std::uint64_t(std::max(o.size[0], 0)) *
@@ -194,6 +196,7 @@ void addSegmentCommand(CLI::App& app) {
   cmd->callback([flags] {
     const PipelineOptions options = flags->params.options();
     refuseSameOutput(flags->out, flags->report, "--out", "--report");
+    if (!flags->out.empty()) checkImageTarget(flags->out);
     Labelled l = labelStudy(flags->input, "", flags->series, options.segmentation);
     printFragments(l.fragments);
     json report = {{"source", flags->input},

@@ -47,7 +47,9 @@ json sewingJson(const SewingResult& s) {
           {"dropped_flat_pieces", s.counts.flatPiecesDropped},
           {"polished_fans", s.counts.polishedFans},
           {"strategy", s.counts.strategy},
-          {"strategies_run", s.counts.strategiesRun}};
+          {"strategies_run", s.counts.strategiesRun},
+          {"crossing_tests", s.counts.crossingTests},
+          {"work_limit_reached", s.counts.workLimitReached}};
 }
 
 json patchJson(const FragmentMesher& m) {
@@ -74,10 +76,20 @@ void runMesh(const MeshFlags& flags) {
     throw InputError("--format must be stl, ply, obj or vtp, not '" + flags.format + "'");
   if (flags.frame != "lps" && flags.frame != "ras") throw InputError("--frame must be lps or ras");
   std::error_code ec;
+  const bool created = !fs::exists(flags.out, ec);
   fs::create_directories(flags.out, ec);
   if (ec || !fs::is_directory(flags.out))
     throw IoError("cannot create the output folder '" + flags.out +
                   "': " + (ec ? ec.message() : "a file is in the way"));
+  // A run that fails before exporting anything leaves no empty folder it made behind.
+  struct RemoveIfEmpty {
+    fs::path folder;
+    bool armed;
+    ~RemoveIfEmpty() {
+      std::error_code ignored;
+      if (armed && fs::is_empty(folder, ignored)) fs::remove(folder, ignored);
+    }
+  } cleanup{flags.out, created};
   // The report must not land on an export of this run (fragment-LLL-P.FORMAT in --out).
   if (!flags.report.empty()) {
     const fs::path report(flags.report);
@@ -169,7 +181,11 @@ void runMesh(const MeshFlags& flags) {
     } else {
       pj["mesh_file"] = nullptr;
       pj["error"] =
-          "the mesh failed validation (see closed/manifold/self_intersections); not exported";
+          std::string(
+              "the mesh failed validation (see closed/manifold/self_intersections); not exported") +
+          (m.sewing().counts.workLimitReached
+               ? "; its sewing stopped at its work limit (raise --sewing-effort)"
+               : "");
       allValid = false;
     }
     char mcText[96] = "";
@@ -198,6 +214,14 @@ void runMesh(const MeshFlags& flags) {
                 m.contours().piece, static_cast<long long>(m.contours().voxels), m.cloud().size(),
                 r.vertices, r.triangles, r.closed ? "yes" : "NO", r.manifold ? "yes" : "NO",
                 r.selfIntersections, r.volumeMm3 / 1000, mcText);
+    if (m.sewing().counts.workLimitReached)
+      std::fprintf(stderr,
+                   "fragmesh-cli: label %d piece %d: the sewing stopped at its work limit "
+                   "(--sewing-effort %g: %zu exact crossing tests for %zu contour points); a "
+                   "longer search may leave fewer defects: raise --sewing-effort, or 0 for no "
+                   "limit\n",
+                   m.contours().label, m.contours().piece, options.sewing.workPerPoint,
+                   m.sewing().counts.crossingTests, m.cloud().size());
     totals["pieces"] = totals["pieces"].get<int>() + 1;
     totals["contour_points"] = totals["contour_points"].get<std::size_t>() + m.cloud().size();
     totals["vertices"] = totals["vertices"].get<std::size_t>() + r.vertices;
@@ -211,6 +235,7 @@ void runMesh(const MeshFlags& flags) {
     std::fprintf(stderr, "fragmesh-cli: label %d piece %d not meshed: %s\n", p.label, p.piece,
                  p.message.c_str());
   }
+  cleanup.armed = false;  // the run went through: its folder stays, even with nothing valid
   report["pieces"] = std::move(pieces);
   report["skipped"] = std::move(problems);
   report["totals"] = totals;

@@ -185,7 +185,10 @@ void checkMetaImageFile(const fs::path& path) {
     long long n = 0;
     int count = 0;
     while (sizes >> n) {
-      if (n < 1) return;  // refused elsewhere, with its own message
+      if (n < 1)
+        throw InputError(quoted(path) + " has DimSize '" + dimSize->second +
+                         "' in its header: every size must be a whole number of voxels, 1 or "
+                         "more; fix the header");
       need *= static_cast<std::uint64_t>(n);
       ++count;
     }

@@ -36,6 +36,10 @@ void registerImageIo() {
 
 namespace {
 
+/// The voxel spacings a CT volume may have (mm).
+constexpr double kMinSpacingMm = 1e-3;
+constexpr double kMaxSpacingMm = 1e3;
+
 std::string lowerExtension(const fs::path& path) {
   std::string name = path.filename().string();
   std::transform(name.begin(), name.end(), name.begin(),
@@ -105,6 +109,15 @@ void checkGeometry(const itk::ImageIOBase& io, const fs::path& path) {
       throw InputError("'" + path.string() + "' has an invalid voxel spacing (" +
                        std::to_string(s) + " mm along axis " + std::to_string(d) +
                        "); fix the header's spacing");
+    // No scanner makes voxels outside this (micro-CT reaches a few micrometres): a header in
+    // metres or micrometres, or a corrupt one, would give meshes a thousand times off.
+    if (s < kMinSpacingMm || s > kMaxSpacingMm) {
+      std::ostringstream msg;
+      msg << "'" << path.string() << "' has a voxel spacing of " << s << " mm along axis " << d
+          << ", outside any CT's (" << kMinSpacingMm << " to " << kMaxSpacingMm
+          << " mm); fix the header's spacing (in mm)";
+      throw InputError(msg.str());
+    }
   }
   Eigen::Matrix3d dir;
   for (unsigned c = 0; c < 3; ++c) {
@@ -173,6 +186,10 @@ Study loadStudy(const fs::path& path, const LoadOptions& options) {
                      "' does not exist; give a DICOM folder or a volume file");
   if (fs::is_directory(path)) return readDicomStudy(path, options);
   if (lowerExtension(path) == ".dcm") return readDicomStudy(path.parent_path(), options);
+  if (options.seriesUid)
+    throw InputError("'" + path.string() +
+                     "' is a volume file, which holds one series: --series picks a series of a "
+                     "DICOM folder; leave it out");
   Study study;
   study.source = path;
   study.ct = readVolume<HuImage>(path, options);

@@ -6,6 +6,8 @@
 
 #include <itkImageFileWriter.h>
 
+#include <algorithm>
+#include <cctype>
 #include <random>
 #include <system_error>
 
@@ -16,14 +18,9 @@ namespace {
 template <typename Image>
 void writeAtomically(const Image& image, const fs::path& path) {
   registerImageIo();
+  checkImageTarget(path);
   const std::string name = path.filename().string();
-  if (name.ends_with(".mhd"))
-    throw InputError("'" + path.string() +
-                     "': write .mha instead of .mhd (one file, written atomically)");
   const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  if (!fs::is_directory(folder))
-    throw IoError("cannot write '" + path.string() + "': folder '" + folder.string() +
-                  "' does not exist");
   // The temporary keeps the final extension: ITK picks the format from it.
   const auto dot = name.find('.');
   const std::string stem = name.substr(0, dot),
@@ -60,6 +57,25 @@ void writeAtomically(const Image& image, const fs::path& path) {
 }
 
 }  // namespace
+
+void checkImageTarget(const fs::path& path) {
+  std::string name = path.filename().string();
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (name.ends_with(".mhd"))
+    throw InputError("'" + path.string() +
+                     "': write .mha instead of .mhd (one file, written atomically)");
+  if (!name.ends_with(".nii") && !name.ends_with(".nii.gz") && !name.ends_with(".nrrd") &&
+      !name.ends_with(".mha"))
+    throw InputError("cannot write the volume '" + path.string() +
+                     "': name it .nii.gz, .nii, .nrrd or .mha (the format follows the "
+                     "extension)");
+  const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  if (!fs::is_directory(folder))
+    throw IoError("cannot write '" + path.string() + "': folder '" + folder.string() +
+                  "' does not exist");
+  if (fs::is_directory(path)) throw IoError("cannot write '" + path.string() + "': it is a folder");
+}
 
 void writeImage(const HuImage& image, const fs::path& path) {
   writeAtomically(image, path);

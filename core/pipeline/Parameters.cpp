@@ -104,6 +104,13 @@ const std::array kParameters = {
         Stage::Sewing, K::Flag, 0, 1, 1,
         [](const PipelineOptions& o) { return double(o.sewing.fallback); },
         [](PipelineOptions& o, double v) { o.sewing.fallback = v != 0; }},
+    Parameter{"sewing.work_per_point", "sewing-effort", "Sewing effort", "tests/point",
+              "the work one piece's sewing may do, in exact triangle crossing tests per contour "
+              "point; past it the loops left open are closed by the fallback and the report says "
+              "the limit was reached (work_limit_reached); 0 = no limit",
+              Stage::Sewing, K::Real, 0, 1e9, 1000,
+              [](const PipelineOptions& o) { return o.sewing.workPerPoint; },
+              [](PipelineOptions& o, double v) { o.sewing.workPerPoint = v; }},
 };
 
 }  // namespace

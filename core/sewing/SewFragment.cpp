@@ -314,15 +314,24 @@ class BoxGrid {
   mutable std::uint32_t stamp_ = 0;
 };
 
+/// The exact crossing tests one piece's sewing has made, over every strategy's run, against
+/// its limit (SewingOptions::workPerPoint).
+struct SewingWork {
+  std::size_t tests = 0;
+  std::size_t limit = std::numeric_limits<std::size_t>::max();
+  bool spent() const { return tests >= limit; }
+};
+
 class Sewer {
  public:
   Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options,
-        SewingStrategy strategy)
+        SewingStrategy strategy, SewingWork& work)
       : cloud_(cloud),
         tree_(tree),
         options_(options),
         positions_(positionsOf(cloud)),
-        strategy_(strategy) {}
+        strategy_(strategy),
+        work_(work) {}
 
   SewingResult run(const std::vector<LeafPatches>& patchesPerLeaf);
 
@@ -447,6 +456,7 @@ class Sewer {
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
   SewingStrategy strategy_;
+  SewingWork& work_;              ///< shared by the strategies' runs: crosses() counts into it
   bool inOverhang_ = false;       ///< fillOverhang is running (no nested ledges)
   bool polishing_ = false;        ///< polishStrayFans is re-filling (stray fans get ledges)
   int fillDepth_ = 0;             ///< fillHole calls on the stack
@@ -518,6 +528,7 @@ std::size_t Sewer::crossingsWithSlab(const std::vector<Triangle>& tris, int k, b
 
 bool Sewer::crosses(const Triangle& t, const Triangle& u) const {
   ++crossTests_;
+  ++work_.tests;
   return conflicts(t, u);
 }
 
@@ -959,7 +970,7 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
 
 bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                      std::vector<std::vector<PointId>>& polylines, bool& branched) {
-  if (fillBudget_ == 0 || crossTests_ > kCrossTestBudget) return false;
+  if (fillBudget_ == 0 || crossTests_ > kCrossTestBudget || work_.spent()) return false;
   --fillBudget_;
   if (fillDepth_ == 0) soupCrossings_.clear();
   struct Depth {
@@ -1903,7 +1914,8 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
   bool clean = options_.repairRounds == 0;
   std::size_t stalled = 0;
   std::pair<std::size_t, std::size_t> bestSeen{std::numeric_limits<std::size_t>::max(), 0};
-  for (int round = 0; round < options_.repairRounds && !clean && stalled < 2; ++round) {
+  for (int round = 0; round < options_.repairRounds && !clean && stalled < 2 && !work_.spent();
+       ++round) {
     clean = repairRound(round);
     // Two rounds without a new best: the remaining defects are not the kind more room fixes.
     if (best_ && bestRank_ < bestSeen) {
@@ -1953,7 +1965,8 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
   }
 
   // Last, on the closed soup free of crossings (the guard and the slab index are in step with it).
-  if (result_.counts.unrepaired == 0 && countBoundaryEdges(result_.soup.triangles) == 0)
+  if (result_.counts.unrepaired == 0 && countBoundaryEdges(result_.soup.triangles) == 0 &&
+      !work_.spent())
     polishStrayFans();
 
   if (isMirrored(cloud_.frame))
@@ -1976,9 +1989,14 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
   std::optional<SewingResult> best;
   Defects bestDefects;
   std::size_t runs = 0;
-  for (int s = 0; s < kSewingStrategyCount; ++s) {
+  SewingWork work;
+  if (options.workPerPoint > 0)
+    work.limit = static_cast<std::size_t>(std::min(
+        options.workPerPoint * static_cast<double>(std::max<std::size_t>(cloud.size(), 1000)),
+        static_cast<double>(std::numeric_limits<std::size_t>::max() / 2)));
+  for (int s = 0; s < kSewingStrategyCount && !work.spent(); ++s) {
     ++runs;
-    Sewer sewer(cloud, tree, options, sewingStrategy(s));
+    Sewer sewer(cloud, tree, options, sewingStrategy(s), work);
     SewingResult result = sewer.run(patchesPerLeaf);
     result.counts.strategy = s;
     const std::span<const Triangle> tris = result.soup.triangles;
@@ -1998,6 +2016,8 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     if (bestDefects == Defects{0, 0, 0}) break;
   }
   best->counts.strategiesRun = static_cast<int>(runs);
+  best->counts.workLimitReached = work.spent();
+  best->counts.crossingTests = work.tests;
   return std::move(*best);
 }
 

@@ -19,6 +19,9 @@ void validate(const SewingOptions& options) {
   if (options.repairRounds < 0 || options.repairRounds > 100)
     throw InputError("sewing: repairRounds must be between 0 and 100, got " +
                      std::to_string(options.repairRounds));
+  if (!(options.workPerPoint >= 0.0) || !std::isfinite(options.workPerPoint))
+    throw InputError("sewing: workPerPoint must be a number of tests per point, 0 or more, got " +
+                     std::to_string(options.workPerPoint));
 }
 
 }  // namespace fm

@@ -30,6 +30,17 @@ struct SewingOptions {
   /// re-tiled crossing-aware. 0 turns the repair off. Rounds, >= 0.
   int repairRounds = 6;
 
+  /// The work the sewing of one piece may do, in exact crossing tests (triangle against
+  /// triangle) per contour point, over all its strategies, repair rounds and re-fills. Each fill
+  /// has its own budget too; this one bounds their sum, which on a piece of noisy contours (a
+  /// vertebra whose marrow is filled on some slices only) ran to minutes. Past it no fill
+  /// searches further: the loops left open are closed by the fallback, no further repair round
+  /// or strategy starts, and SewingCounts::workLimitReached says so. The pelves' pieces make
+  /// under 100 tests per point, abdomen-ct's costliest about 12 000 over its four
+  /// strategies, the long-bone phantom's shaft 12 000 in its first.
+  /// A piece is given at least 1000 points' worth. 0 = no limit. Tests per point, >= 0.
+  double workPerPoint = 20'000;
+
   bool operator==(const SewingOptions&) const = default;
 };
 

@@ -73,8 +73,12 @@ struct SewingCounts {
                                  ///< single-slice sliver bounds no volume)
   std::size_t polishedFans = 0;  ///< seams and branches re-filled with a lobe or bay capped
                                  ///< because their fan stood over empty space or bone
-  int strategy = 0;              ///< the SewingStrategy kept (sewingStrategy index)
-  int strategiesRun = 0;         ///< strategies sewFragment ran (it stops at the first valid)
+  /// The piece's sewing reached SewingOptions::workPerPoint: a search was cut short, so the
+  /// soup may be more defective (crossings, fallback loops) than a longer search would leave.
+  bool workLimitReached = false;
+  std::size_t crossingTests = 0;  ///< exact crossing tests the piece's sewing made, all runs
+  int strategy = 0;               ///< the SewingStrategy kept (sewingStrategy index)
+  int strategiesRun = 0;          ///< strategies sewFragment ran (it stops at the first valid)
 
   std::size_t triangles(SewKind k) const { return trianglesByKind[static_cast<std::size_t>(k)]; }
   std::size_t steps(SewKind k) const { return stepsByKind[static_cast<std::size_t>(k)]; }

@@ -80,6 +80,26 @@ TEST_F(Cli, MeshesThePatellaAndWritesTheReport) {
     EXPECT_EQ(e.path().extension(), ".stl") << e.path();
 }
 
+// A piece whose sewing reaches its work limit is named on stderr, with the flag that raises it,
+// and flagged in the report; under the default limit the patella's is not.
+TEST_F(Cli, SaysWhenAPiecesSewingStoppedAtItsWorkLimit) {
+  const Result r = cli("mesh phantom:patella --quiet --sewing-effort 0.001 --out " + path("out") +
+                       " --report " + path("report.json"));
+  EXPECT_NE(r.output.find("stopped at its work limit"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--sewing-effort"), std::string::npos) << r.output;
+  std::ifstream in(path("report.json"));
+  const auto report = nlohmann::json::parse(in);
+  ASSERT_EQ(report["pieces"].size(), 1u);
+  EXPECT_TRUE(report["pieces"][0]["sewing"]["work_limit_reached"].get<bool>());
+  EXPECT_EQ(report["options"]["sewing.work_per_point"].get<double>(), 0.001);
+  const Result d = cli("mesh phantom:patella --quiet --out " + path("out2") + " --report " +
+                       path("report2.json"));
+  ASSERT_EQ(d.code, 0) << d.output;
+  EXPECT_EQ(d.output.find("work limit"), std::string::npos) << d.output;
+  std::ifstream in2(path("report2.json"));
+  EXPECT_FALSE(nlohmann::json::parse(in2)["pieces"][0]["sewing"]["work_limit_reached"].get<bool>());
+}
+
 TEST_F(Cli, BadInputGivesAClearMessageAndExitCode1) {
   Result r = cli("info " + path("missing.nii.gz"));
   EXPECT_EQ(r.code, 1);

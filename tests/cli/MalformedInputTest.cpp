@@ -335,6 +335,42 @@ std::vector<Case> cases() {
          return "info " + (d / "ct.nii").string();
        },
        "NaN or infinite"},
+      // ITK reads these headers without complaint; what came after was misleading (an ITK
+      // morphology error, "needs 13107199 MiB", "no voxel reaches the bone threshold").
+      {"spacing far outside any CT's",
+       [](const fs::path& d) {
+         writeNrrd(d / "big.nrrd", "4 4 4", "1e30 1 1", 128);
+         return "mesh " + (d / "big.nrrd").string() + " --out " + (d / "o").string();
+       },
+       "outside any CT's"},
+      {"negative DimSize",
+       [](const fs::path& d) {
+         writeText(d / "n.mha",
+                   "ObjectType = Image\nNDims = 3\nDimSize = 4 -4 4\nElementType = "
+                   "MET_SHORT\nElementDataFile = LOCAL\n" +
+                       std::string(128, '\0'));
+         return "info " + (d / "n.mha").string();
+       },
+       "DimSize '4 -4 4'"},
+      {"DimSize 0",
+       [](const fs::path& d) {
+         writeText(d / "z.mha",
+                   "ObjectType = Image\nNDims = 3\nDimSize = 4 0 4\nElementType = "
+                   "MET_SHORT\nElementDataFile = LOCAL\n");
+         return "mesh " + (d / "z.mha").string() + " --out " + (d / "o").string();
+       },
+       "whole number of voxels"},
+      {"segmentation to a mesh file name",
+       [](const fs::path& d) {
+         return "segment phantom:patella --out " + (d / "labels.stl").string();
+       },
+       "name it .nii.gz, .nii, .nrrd or .mha"},
+      {"--series of a volume file",
+       [](const fs::path& d) {
+         writeNrrd(d / "v.nrrd", "4 4 4", "1 1 1", 128);
+         return "info " + (d / "v.nrrd").string() + " --series 1.2.3";
+       },
+       "--series picks a series of a DICOM folder"},
       // ITK's MetaImage writer does not report a short write: the file is read back.
       {"full disk while writing a volume",
        [](const fs::path& d) { return "phantom --size 64 64 40 --out " + (d / "p.mha").string(); },
@@ -363,6 +399,10 @@ TEST_P(MalformedInput, FailsCleanlyWithAMessage) {
   EXPECT_NE(r.output.find(c.expect), std::string::npos)
       << c.name << ": message should name '" << c.expect << "':\n"
       << r.output;
+  // A mesh run that failed on its input leaves no output folder behind.
+  if (c.name == "DimSize 0" || c.name == "spacing far outside any CT's") {
+    EXPECT_FALSE(fs::exists(dir / "o")) << c.name;
+  }
   // Nothing half-written: no temporary left anywhere under the case's folder, and a failed
   // export leaves no mesh file at all.
   for (const auto& e : fs::recursive_directory_iterator(dir)) {

@@ -104,6 +104,39 @@ TEST(PhantomSewingRepair, TakesOutAndRetilesWhatTheHierarchyLeftCrossingOrPinche
   EXPECT_GT(repaired, 0u);
 }
 
+// The piece's work limit bounds the search over every strategy and repair round: cut to a
+// fraction of what the mixed phantom's fragments need, the sewing stops early, says so and runs
+// no second strategy; without a limit (0) it sews exactly as under the default one, which these
+// fragments never reach.
+TEST(PhantomSewingWork, StopsAtThePiecesWorkLimitAndSaysSo) {
+  PhantomOptions options;
+  options.kind = PhantomKind::Mixed;
+  options.noiseHu = 0;
+  const Phantom phantom = makePhantom(options);
+  std::size_t cut = 0;
+  for (const PhantomFragment& f : phantom.fragments) {
+    const PointCloud cloud = labelCloud(phantom.truth, static_cast<std::uint16_t>(f.label));
+    const FragmentMesh full = meshFragment(cloud);
+    const SewingCounts& c = full.sewing.counts;
+    EXPECT_FALSE(c.workLimitReached) << f.name;
+    MeshingOptions unlimited;
+    unlimited.sewing.workPerPoint = 0;
+    EXPECT_EQ(full.sewing.soup.triangles, meshFragment(cloud, unlimited).sewing.soup.triangles)
+        << f.name;
+    // A limit of a tenth of the tests the full search made (a piece gets 1000 points' worth).
+    MeshingOptions tight;
+    tight.sewing.workPerPoint = static_cast<double>(c.crossingTests) / 10.0 /
+                                static_cast<double>(std::max<std::size_t>(cloud.size(), 1000));
+    if (tight.sewing.workPerPoint <= 0) continue;
+    const SewingCounts& t = meshFragment(cloud, tight).sewing.counts;
+    EXPECT_TRUE(t.workLimitReached) << f.name;
+    EXPECT_EQ(1, t.strategiesRun) << f.name;
+    EXPECT_LT(t.crossingTests, c.crossingTests) << f.name;
+    ++cut;
+  }
+  EXPECT_GT(cut, 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Kinds, PhantomSewing,
                          ::testing::Values(PhantomKind::Patella, PhantomKind::Condyle,
                                            PhantomKind::Touching, PhantomKind::Mixed,
