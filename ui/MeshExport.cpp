@@ -15,6 +15,8 @@ std::vector<std::filesystem::path> exportPieces(const Pipeline& pipeline,
   options.format = format;
   options.frame = frame;
   options.protectedPaths.push_back(pipeline.study().source);
+  AtomicFileSet files;  // all of the pieces or none: renamed into place together
+  options.stage = &files;
   std::vector<std::filesystem::path> written;
   for (std::size_t i : which) {
     const FragmentMesher& m = *pipeline.pieces().at(i);
@@ -29,6 +31,7 @@ std::vector<std::filesystem::path> exportPieces(const Pipeline& pipeline,
     }
     written.push_back(target);
   }
+  files.commit();
   return written;
 }
 

@@ -11,6 +11,8 @@ namespace fm::ui {
 
 /// Writes pieces @p which of @p pipeline into @p folder as label<L>_piece<P>.<ext>. A piece whose
 /// soup is not a valid halfedge mesh is written as a raw soup (for inspection), never skipped.
+/// The files land together or not at all (AtomicFileSet): a full disk at the third piece leaves
+/// the folder as it was.
 /// @returns the files written. @throws InputError, IoError (from Export.h)
 std::vector<std::filesystem::path> exportPieces(const Pipeline& pipeline,
                                                 const std::vector<std::size_t>& which,

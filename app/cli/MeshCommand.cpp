@@ -134,6 +134,7 @@ void runMesh(const MeshFlags& flags) {
                  {"vertices", 0}, {"triangles", 0}, {"seconds", 0.0}};
   if (flags.compareMc) totals["mc_triangles"] = 0, totals["mc_seconds"] = 0.0;
   bool allValid = true;
+  AtomicFileSet meshes;  // renamed into place together once every piece is written
   std::printf("%5s %5s %9s %8s %8s %9s %6s %8s %5s %10s%s\n", "label", "piece", "voxels", "points",
               "verts", "triangles", "closed", "manifold", "self", "volume cm3",
               flags.compareMc ? "   MC tris  MC cm3  Hausdorff  outer cm3  Hausdorff" : "");
@@ -175,6 +176,7 @@ void runMesh(const MeshFlags& flags) {
       eo.format = format;
       eo.frame = flags.frame == "ras" ? Frame::Ras : Frame::Lps;
       eo.protectedPaths = inputs;
+      eo.stage = &meshes;
       exportMesh(m.cloud(), m.sewing().soup, file, eo);
       pj["mesh_file"] = file.string();
       totals["valid"] = totals["valid"].get<int>() + 1;
@@ -235,6 +237,7 @@ void runMesh(const MeshFlags& flags) {
     std::fprintf(stderr, "fragmesh-cli: label %d piece %d not meshed: %s\n", p.label, p.piece,
                  p.message.c_str());
   }
+  meshes.commit();
   cleanup.armed = false;  // the run went through: its folder stays, even with nothing valid
   report["pieces"] = std::move(pieces);
   report["skipped"] = std::move(problems);

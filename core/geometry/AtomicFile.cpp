@@ -123,24 +123,54 @@ void refuseProtectedTarget(const fs::path& target, const std::vector<fs::path>& 
   }
 }
 
-void writeFileAtomically(const fs::path& target, std::string_view bytes,
-                         const AtomicWriteOptions& options) {
+namespace {
+
+/// @p bytes in a new temporary file beside @p target, flushed and closed, not yet renamed.
+std::unique_ptr<TempFile> writeTemporary(const fs::path& target, std::string_view bytes,
+                                         const AtomicWriteOptions& options) {
   refuseProtectedTarget(target, options.protectedPaths);
-  TempFile temp(target);
+  auto temp = std::make_unique<TempFile>(target);
   const auto write = options.write ? options.write : [](int fd, const void* data, std::size_t n) {
     return ::write(fd, data, n);
   };
   std::size_t done = 0;
   while (done < bytes.size()) {
-    const ssize_t n = write(temp.fd(), bytes.data() + done, bytes.size() - done);
+    const ssize_t n = write(temp->fd(), bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) fail(target, "writing failed", errno);
     if (n == 0) fail(target, "writing failed", ENOSPC);  // no progress: the device is full
     done += static_cast<std::size_t>(n);
   }
-  temp.closeOrThrow();
-  temp.renameOrThrow();
+  temp->closeOrThrow();
+  return temp;
+}
+
+}  // namespace
+
+void writeFileAtomically(const fs::path& target, std::string_view bytes,
+                         const AtomicWriteOptions& options) {
+  writeTemporary(target, bytes, options)->renameOrThrow();
   syncFolder(target);
+}
+
+struct AtomicFileSet::Staged {
+  fs::path target;
+  std::unique_ptr<TempFile> temp;
+};
+
+AtomicFileSet::AtomicFileSet() = default;
+AtomicFileSet::~AtomicFileSet() = default;  // each uncommitted TempFile unlinks itself
+
+void AtomicFileSet::stage(const fs::path& target, std::string_view bytes,
+                          const AtomicWriteOptions& options) {
+  auto temp = writeTemporary(target, bytes, options);
+  staged_.push_back(std::make_unique<Staged>(Staged{target, std::move(temp)}));
+}
+
+void AtomicFileSet::commit() {
+  for (const auto& s : staged_) s->temp->renameOrThrow();
+  for (const auto& s : staged_) syncFolder(s->target);
+  staged_.clear();
 }
 
 void writeFileAtomically(const fs::path& target, const std::function<void(std::ostream&)>& write,

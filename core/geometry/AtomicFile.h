@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <string_view>
 #include <vector>
@@ -29,6 +30,31 @@ struct AtomicWriteOptions {
 ///   as it was.
 void writeFileAtomically(const std::filesystem::path& target, std::string_view bytes,
                          const AtomicWriteOptions& options = {});
+
+/// Several files replaced together, all or none: each is written to a temporary file beside its
+/// target and flushed (as writeFileAtomically does), and only commit() renames them into place.
+/// A stage that fails throws (as writeFileAtomically) and leaves every target as it was; the
+/// temporaries of a set destroyed uncommitted are removed. A full disk half-way through a run's
+/// meshes leaves the folder as it was, not half of a new set beside half of an old one.
+class AtomicFileSet {
+ public:
+  AtomicFileSet();
+  AtomicFileSet(const AtomicFileSet&) = delete;
+  AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+  ~AtomicFileSet();
+
+  /// @throws InputError, IoError as writeFileAtomically (nothing of this target is left).
+  void stage(const std::filesystem::path& target, std::string_view bytes,
+             const AtomicWriteOptions& options = {});
+  /// Renames every staged file over its target, in staging order, and syncs their folders.
+  /// @throws IoError on a rename refused (the files renamed before it stay in place).
+  void commit();
+  std::size_t size() const { return staged_.size(); }
+
+ private:
+  struct Staged;
+  std::vector<std::unique_ptr<Staged>> staged_;
+};
 
 /// Whether @p a and @p b name one file: the same file when both exist (hard links, symlinks),
 /// or the same canonical path ("./a/../ct.nii").

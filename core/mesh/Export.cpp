@@ -256,7 +256,10 @@ void writeBytes(const std::filesystem::path& target, const std::string& bytes,
   AtomicWriteOptions atomic;
   atomic.protectedPaths = options.protectedPaths;
   atomic.write = options.write;
-  writeFileAtomically(target, bytes, atomic);
+  if (options.stage)
+    options.stage->stage(target, bytes, atomic);
+  else
+    writeFileAtomically(target, bytes, atomic);
 }
 
 }  // namespace

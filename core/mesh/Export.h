@@ -38,6 +38,9 @@ struct ExportOptions {
   std::vector<std::filesystem::path> protectedPaths;
   /// Test hook: the low-level write (see AtomicWriteOptions::write).
   std::function<ssize_t(int, const void*, std::size_t)> write;
+  /// When set, the file is staged in this set (renamed into place by its commit()) instead of
+  /// replacing the target at once: a run's meshes land all together or not at all.
+  AtomicFileSet* stage = nullptr;
 };
 
 /// The frame is stated in every file as "SPACE=LPS" or "SPACE=RAS" (the text 3D Slicer reads

@@ -246,6 +246,44 @@ TEST_F(Export, ProtectedInputsAreRefused) {
   EXPECT_EQ(0u, tempFilesIn(dir_ / "study"));
 }
 
+// A run's meshes through one AtomicFileSet: nothing lands before commit(), and a full disk at
+// the second file leaves both targets as they were (the old second one too) and no temporary.
+TEST_F(Export, AStagedSetLandsTogetherOrNotAtAll) {
+  const fs::path first = dir_ / "a.stl", second = dir_ / "b.ply";
+  {
+    AtomicFileSet set;
+    ExportOptions options;
+    options.stage = &set;
+    exportMesh(mesh_, first, options);
+    exportMesh(mesh_, second, options);
+    EXPECT_EQ(2u, set.size());
+    EXPECT_FALSE(fs::exists(first));
+    EXPECT_FALSE(fs::exists(second));
+    set.commit();
+  }
+  EXPECT_EQ(encodeMesh(mesh_, MeshFormat::Stl, Frame::Lps), slurp(first));
+  EXPECT_EQ(encodeMesh(mesh_, MeshFormat::Ply, Frame::Lps), slurp(second));
+  EXPECT_EQ(0u, tempFilesIn(dir_));
+
+  std::ofstream(second) << "previous version";
+  fs::remove(first);
+  {
+    AtomicFileSet set;
+    ExportOptions options;
+    options.stage = &set;
+    exportMesh(mesh_, first, options);
+    options.write = [](int, const void*, std::size_t) -> ssize_t {
+      errno = ENOSPC;
+      return -1;
+    };
+    EXPECT_THROW(exportMesh(mesh_, second, options), IoError);
+    EXPECT_EQ(1u, set.size());
+  }  // destroyed uncommitted: what was staged goes
+  EXPECT_FALSE(fs::exists(first));
+  EXPECT_EQ("previous version", slurp(second));
+  EXPECT_EQ(0u, tempFilesIn(dir_));
+}
+
 TEST_F(Export, ExportReplacesAnExistingFile) {
   const fs::path file = dir_ / "cube.obj";
   std::ofstream(file) << "old";
