@@ -27,8 +27,9 @@ struct Workspace {
   int coneLevel = 1;
 };
 
-/// The format version this FragMesh writes and the newest it reads.
-inline constexpr int kWorkspaceVersion = 1;
+/// The format version this FragMesh writes and the newest it reads. 2: the option
+/// "sewing.work_per_point" (an older FragMesh refuses it as a newer file, not an unknown option).
+inline constexpr int kWorkspaceVersion = 2;
 
 /// The JSON text of @p workspace (what saveWorkspace writes).
 std::string workspaceJson(const Workspace& workspace);

@@ -219,11 +219,13 @@ void runMesh(const MeshFlags& flags) {
     if (m.sewing().counts.workLimitReached)
       std::fprintf(stderr,
                    "fragmesh-cli: label %d piece %d: the sewing stopped at its work limit "
-                   "(--sewing-effort %g: %zu exact crossing tests for %zu contour points); a "
-                   "longer search may leave fewer defects: raise --sewing-effort, or 0 for no "
-                   "limit\n",
+                   "(--sewing-effort %g per contour point, %zu points, at least 1000 counted: "
+                   "%zu exact crossing tests); %s\n",
                    m.contours().label, m.contours().piece, options.sewing.workPerPoint,
-                   m.sewing().counts.crossingTests, m.cloud().size());
+                   m.cloud().size(), m.sewing().counts.crossingTests,
+                   r.valid() ? "its mesh passed every check all the same"
+                             : "a longer search may mend what failed: raise --sewing-effort, "
+                               "or 0 for no limit");
     totals["pieces"] = totals["pieces"].get<int>() + 1;
     totals["contour_points"] = totals["contour_points"].get<std::size_t>() + m.cloud().size();
     totals["vertices"] = totals["vertices"].get<std::size_t>() + r.vertices;

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <sstream>
@@ -168,8 +169,16 @@ void AtomicFileSet::stage(const fs::path& target, std::string_view bytes,
 }
 
 void AtomicFileSet::commit() {
-  for (const auto& s : staged_) s->temp->renameOrThrow();
-  for (const auto& s : staged_) syncFolder(s->target);
+  // Renamed first, then each folder synced once (syncFolder takes a file in it).
+  std::vector<fs::path> folders, inFolder;
+  for (const auto& s : staged_) {
+    s->temp->renameOrThrow();
+    if (std::find(folders.begin(), folders.end(), s->target.parent_path()) == folders.end()) {
+      folders.push_back(s->target.parent_path());
+      inFolder.push_back(s->target);
+    }
+  }
+  for (const fs::path& file : inFolder) syncFolder(file);
   staged_.clear();
 }
 

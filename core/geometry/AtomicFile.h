@@ -31,11 +31,13 @@ struct AtomicWriteOptions {
 void writeFileAtomically(const std::filesystem::path& target, std::string_view bytes,
                          const AtomicWriteOptions& options = {});
 
-/// Several files replaced together, all or none: each is written to a temporary file beside its
-/// target and flushed (as writeFileAtomically does), and only commit() renames them into place.
-/// A stage that fails throws (as writeFileAtomically) and leaves every target as it was; the
-/// temporaries of a set destroyed uncommitted are removed. A full disk half-way through a run's
-/// meshes leaves the folder as it was, not half of a new set beside half of an old one.
+/// Several files replaced together: each is written to a temporary file beside its target and
+/// flushed (as writeFileAtomically does), and only commit() renames them into place. A stage
+/// that fails throws (as writeFileAtomically) and leaves every target as it was; the temporaries
+/// of a set destroyed uncommitted are removed. So a full disk half-way through a run's meshes
+/// leaves the folder as it was, not half of a new set beside half of an old one. (The disk must
+/// hold the old set and the whole new one at once; a rename refused part-way through commit(),
+/// which a full disk does not cause, leaves the files renamed before it in place.)
 class AtomicFileSet {
  public:
   AtomicFileSet();

@@ -12,6 +12,12 @@ namespace fm {
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 
+/// The voxel spacings a CT volume may have, mm: no scanner makes voxels outside this (micro-CT
+/// reaches a few micrometres). A header in metres or micrometres, or a corrupt one, would give
+/// meshes a thousand times off; the loaders and the phantom refuse it.
+inline constexpr double kMinSpacingMm = 1e-3;
+inline constexpr double kMaxSpacingMm = 1e3;
+
 /// Maps the volume's continuous grid index (i, j, k) to physical mm (LPS):
 /// p = origin + direction * diag(spacing) * (i, j, k).
 struct GridFrame {

@@ -26,4 +26,10 @@ class IoError : public Error {
   using Error::Error;
 };
 
+/// The caller asked a long computation to stop (the viewer, on a newer option change).
+class Cancelled : public Error {
+ public:
+  Cancelled() : Error("cancelled") {}
+};
+
 }  // namespace fm

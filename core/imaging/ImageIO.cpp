@@ -1,5 +1,6 @@
 #include "core/imaging/ImageIO.h"
 
+#include "core/geometry/Contours.h"
 #include "core/geometry/Error.h"
 #include "core/imaging/DicomSeriesReader.h"
 #include "core/imaging/FileChecks.h"
@@ -34,12 +35,6 @@ void registerImageIo() {
   });
 }
 
-namespace {
-
-/// The voxel spacings a CT volume may have (mm).
-constexpr double kMinSpacingMm = 1e-3;
-constexpr double kMaxSpacingMm = 1e3;
-
 std::string lowerExtension(const fs::path& path) {
   std::string name = path.filename().string();
   std::transform(name.begin(), name.end(), name.begin(),
@@ -48,6 +43,8 @@ std::string lowerExtension(const fs::path& path) {
   const auto dot = name.rfind('.');
   return dot == std::string::npos ? std::string() : name.substr(dot);
 }
+
+namespace {
 
 /// NRRD allows "nan" for an unknown spacing, which ITK silently replaces by 1 mm: refuse it, since
 /// every length FragMesh reports would be wrong.
@@ -109,8 +106,6 @@ void checkGeometry(const itk::ImageIOBase& io, const fs::path& path) {
       throw InputError("'" + path.string() + "' has an invalid voxel spacing (" +
                        std::to_string(s) + " mm along axis " + std::to_string(d) +
                        "); fix the header's spacing");
-    // No scanner makes voxels outside this (micro-CT reaches a few micrometres): a header in
-    // metres or micrometres, or a corrupt one, would give meshes a thousand times off.
     if (s < kMinSpacingMm || s > kMaxSpacingMm) {
       std::ostringstream msg;
       msg << "'" << path.string() << "' has a voxel spacing of " << s << " mm along axis " << d

@@ -60,6 +60,9 @@ std::vector<std::filesystem::path> inputFiles(const std::filesystem::path& path,
                                               const Study* study = nullptr,
                                               const std::filesystem::path& alongside = {});
 
+/// The lower-case extension of @p path's file name, ".nii.gz" taken as one (".nii.gz", ".mha").
+std::string lowerExtension(const std::filesystem::path& path);
+
 /// Registers ITK's GDCM, NIfTI, NRRD and MetaImage readers and writers (idempotent).
 void registerImageIo();
 

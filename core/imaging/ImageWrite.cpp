@@ -6,8 +6,6 @@
 
 #include <itkImageFileWriter.h>
 
-#include <algorithm>
-#include <cctype>
 #include <random>
 #include <system_error>
 
@@ -59,14 +57,11 @@ void writeAtomically(const Image& image, const fs::path& path) {
 }  // namespace
 
 void checkImageTarget(const fs::path& path) {
-  std::string name = path.filename().string();
-  std::transform(name.begin(), name.end(), name.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (name.ends_with(".mhd"))
+  const std::string ext = lowerExtension(path);
+  if (ext == ".mhd")
     throw InputError("'" + path.string() +
                      "': write .mha instead of .mhd (one file, written atomically)");
-  if (!name.ends_with(".nii") && !name.ends_with(".nii.gz") && !name.ends_with(".nrrd") &&
-      !name.ends_with(".mha"))
+  if (ext != ".nii" && ext != ".nii.gz" && ext != ".nrrd" && ext != ".mha")
     throw InputError("cannot write the volume '" + path.string() +
                      "': name it .nii.gz, .nii, .nrrd or .mha (the format follows the "
                      "extension)");

@@ -1,5 +1,6 @@
 #include "core/phantom/Phantom.h"
 
+#include "core/geometry/Contours.h"
 #include "core/geometry/Error.h"
 #include "core/phantom/Random.h"
 #include "core/phantom/Scene.h"
@@ -19,7 +20,10 @@ void validate(const PhantomOptions& o) {
       throw InputError("phantom size must be at least 8 voxels along each axis, got " +
                        std::to_string(o.size[0]) + "x" + std::to_string(o.size[1]) + "x" +
                        std::to_string(o.size[2]));
-    if (!(o.spacingMm[a] > 0.0)) throw InputError("phantom voxel spacing must be positive (mm)");
+    if (!(o.spacingMm[a] >= kMinSpacingMm && o.spacingMm[a] <= kMaxSpacingMm))
+      throw InputError("phantom voxel spacing must be between " + std::to_string(kMinSpacingMm) +
+                       " and " + std::to_string(kMaxSpacingMm) + " mm, got " +
+                       std::to_string(o.spacingMm[a]));
   }
   if (!(o.noiseHu >= 0.0)) throw InputError("phantom noise must be >= 0 HU");
   if (o.supersampling < 1 || o.supersampling > 8)

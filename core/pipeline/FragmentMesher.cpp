@@ -43,6 +43,7 @@ void FragmentMesher::invalidateFrom(Stage stage) {
 
 void FragmentMesher::update(const PipelineOptions& options, const std::atomic<bool>* cancel) {
   if (hasTree_) firstStale_ = std::min(firstStale_, firstChangedStage(applied_, options));
+  cancel_ = cancel;
   auto checkCancel = [&] {
     if (cancel && cancel->load()) throw Cancelled();
   };
@@ -112,7 +113,7 @@ void FragmentMesher::buildPatches(const PipelineOptions& options) {
 }
 
 void FragmentMesher::sew(const PipelineOptions& options) {
-  sewing_ = sewFragment(cloud_, tree_, patches_, options.sewing);
+  sewing_ = sewFragment(cloud_, tree_, patches_, options.sewing, cancel_);
 }
 
 void FragmentMesher::validateMesh(const PipelineOptions& options) {

@@ -3,6 +3,7 @@
 /// The live meshing of one fragment piece: contours → tetra-tree → clusters → patches → sewing →
 /// report, each stage's result kept, so a changed option re-runs only the stages after it (a new
 /// sewing threshold re-sews; it does not rebuild the tree).
+#include "core/geometry/Error.h"
 #include "core/geometry/PointCloud.h"
 #include "core/mesh/Validate.h"
 #include "core/patches/Patch.h"
@@ -15,18 +16,12 @@
 
 namespace fm {
 
-/// Thrown between stages when the caller asked to stop.
-class Cancelled : public Error {
- public:
-  Cancelled() : Error("cancelled") {}
-};
-
 class FragmentMesher {
  public:
   explicit FragmentMesher(FragmentContours contours);
 
   /// Brings every stage up to date with @p options, re-running from the first stale one.
-  /// @throws Cancelled when @p cancel becomes true between stages
+  /// @throws Cancelled when @p cancel becomes true between stages, or during the sewing
   void update(const PipelineOptions& options, const std::atomic<bool>* cancel = nullptr);
 
   /// Marks @p stage and every later one stale (the next update re-runs them).
@@ -69,6 +64,7 @@ class FragmentMesher {
   MeshReport report_;
   double clusterDistanceMm_ = 0;
   std::size_t absorbedRuns_ = 0;
+  const std::atomic<bool>* cancel_ = nullptr;  ///< update()'s, for the sewing (it checks it too)
 
   std::size_t firstStale_ = index(Stage::Tree);
   bool hasTree_ = false;

@@ -108,7 +108,7 @@ const std::array kParameters = {
               "the work one piece's sewing may do, in exact triangle crossing tests per contour "
               "point; past it the loops left open are closed by the fallback and the report says "
               "the limit was reached (work_limit_reached); 0 = no limit",
-              Stage::Sewing, K::Real, 0, 1e9, 1000,
+              Stage::Sewing, K::Integer, 0, 1e9, 1000,
               [](const PipelineOptions& o) { return o.sewing.workPerPoint; },
               [](PipelineOptions& o, double v) { o.sewing.workPerPoint = v; }},
 };

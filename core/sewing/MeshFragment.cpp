@@ -7,7 +7,8 @@
 
 namespace fm {
 
-FragmentMesh meshFragment(const PointCloud& cloud, const MeshingOptions& options) {
+FragmentMesh meshFragment(const PointCloud& cloud, const MeshingOptions& options,
+                          const std::atomic<bool>* cancel) {
   validate(options.patch);
   validate(options.sewing);
   const TetraTree tree = TetraTree::build(cloud, options.tree);
@@ -43,7 +44,7 @@ FragmentMesh meshFragment(const PointCloud& cloud, const MeshingOptions& options
   }
   out.patchStats.absorbedRuns = absorbed.runs;
   out.patchStats.absorbedPoints = absorbed.points;
-  out.sewing = sewFragment(cloud, tree, patches, options.sewing);
+  out.sewing = sewFragment(cloud, tree, patches, options.sewing, cancel);
   return out;
 }
 

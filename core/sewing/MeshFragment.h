@@ -11,6 +11,7 @@
 #include "core/tetratree/EuclideanClusters.h"
 #include "core/tetratree/TetraTreeOptions.h"
 
+#include <atomic>
 #include <optional>
 
 namespace fm {
@@ -38,7 +39,10 @@ struct FragmentMesh {
 /// Meshes one fragment piece.
 /// @param[in] cloud    the piece's contour points (makePointCloud)
 /// @param[in] options  every stage's options; InputError when one is out of range
+/// @param[in] cancel   see sewFragment
 /// @return the closed mesh (outward in mm, vertices = contour points) with its step log
-FragmentMesh meshFragment(const PointCloud& cloud, const MeshingOptions& options = {});
+/// @throws Cancelled when @p cancel became true during the sewing
+FragmentMesh meshFragment(const PointCloud& cloud, const MeshingOptions& options = {},
+                          const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace fm

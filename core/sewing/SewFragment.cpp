@@ -315,11 +315,15 @@ class BoxGrid {
 };
 
 /// The exact crossing tests one piece's sewing has made, over every strategy's run, against
-/// its limit (SewingOptions::workPerPoint).
+/// its limit (SewingOptions::workPerPoint); and the caller's request to stop.
 struct SewingWork {
   std::size_t tests = 0;
   std::size_t limit = std::numeric_limits<std::size_t>::max();
+  const std::atomic<bool>* cancel = nullptr;
   bool spent() const { return tests >= limit; }
+  void stopIfCancelled() const {
+    if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled();
+  }
 };
 
 class Sewer {
@@ -970,6 +974,7 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
 
 bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                      std::vector<std::vector<PointId>>& polylines, bool& branched) {
+  work_.stopIfCancelled();
   if (fillBudget_ == 0 || crossTests_ > kCrossTestBudget || work_.spent()) return false;
   --fillBudget_;
   if (fillDepth_ == 0) soupCrossings_.clear();
@@ -1204,6 +1209,7 @@ void Sewer::polishStrayFans() {
 }
 
 void Sewer::runJob(const Job& job) {
+  work_.stopIfCancelled();
   std::vector<Triangle> tris;
   std::vector<std::vector<PointId>> polylines;
   SewKind kind = job.kind;
@@ -1223,7 +1229,8 @@ void Sewer::runJob(const Job& job) {
     }
     pending_ = nullptr;
     if (!filled) {
-      ++result_.counts.rejectedFills;
+      // Past the work limit no fill was tried: the loop is the fallback's, not a refusal.
+      if (!work_.spent()) ++result_.counts.rejectedFills;
       return;
     }
     if (branched) kind = SewKind::Branch;
@@ -1929,10 +1936,19 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
     result_.counts.unrepaired =
         selfIntersectingPairs(positions_, result_.soup.triangles, freshFrom_).size() +
         countNonManifoldVertices(result_.soup.triangles);
-    if (result_.counts.unrepaired == 0)
+    if (work_.spent()) {
+      // A round the work limit cut short re-tiled none of the holes it opened: the fallback
+      // closed them whole (crossings unchecked), or left them open past its size. The soup kept
+      // is the least open, then the least crossing, of it and the best seen at a round's start.
+      auto rank = [](const SewingResult& r) {
+        return std::pair{countBoundaryEdges(r.soup.triangles), r.counts.unrepaired};
+      };
+      if (best_ && rank(*best_) < rank(result_)) result_ = std::move(*best_);
+    } else if (result_.counts.unrepaired == 0) {
       clean = true;
-    else if (best_ && best_->counts.unrepaired < result_.counts.unrepaired)
+    } else if (best_ && best_->counts.unrepaired < result_.counts.unrepaired) {
       result_ = std::move(*best_);
+    }
   }
 
   dropOpenFlatPieces();  // on the soup kept (the last or the least defective)
@@ -1978,7 +1994,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
 
 SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,
-                         const SewingOptions& options) {
+                         const SewingOptions& options, const std::atomic<bool>* cancel) {
   validate(options);
   // The sewing is a chain of local choices (which bridge, which tiling), and a choice that is
   // right on one piece can start a cascade on another. So the strategies run in turn, from the
@@ -1990,11 +2006,15 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
   Defects bestDefects;
   std::size_t runs = 0;
   SewingWork work;
+  work.cancel = cancel;
   if (options.workPerPoint > 0)
-    work.limit = static_cast<std::size_t>(std::min(
-        options.workPerPoint * static_cast<double>(std::max<std::size_t>(cloud.size(), 1000)),
-        static_cast<double>(std::numeric_limits<std::size_t>::max() / 2)));
-  for (int s = 0; s < kSewingStrategyCount && !work.spent(); ++s) {
+    work.limit = std::max<std::size_t>(
+        1,
+        static_cast<std::size_t>(std::min(
+            options.workPerPoint * static_cast<double>(std::max<std::size_t>(cloud.size(), 1000)),
+            static_cast<double>(std::numeric_limits<std::size_t>::max() / 2))));
+  // The first strategy always runs (a limit spent before it would leave no soup at all).
+  for (int s = 0; s < kSewingStrategyCount && (s == 0 || !work.spent()); ++s) {
     ++runs;
     Sewer sewer(cloud, tree, options, sewingStrategy(s), work);
     SewingResult result = sewer.run(patchesPerLeaf);

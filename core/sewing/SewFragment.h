@@ -32,6 +32,7 @@
 #include "core/sewing/SewingResult.h"
 #include "core/tetratree/TetraTree.h"
 
+#include <atomic>
 #include <vector>
 
 namespace fm {
@@ -75,10 +76,15 @@ constexpr SewingStrategy sewingStrategy(int index) {
 ///                            returns them); leaves may be missing or repeated
 /// @param[in] options         validated (InputError otherwise)
 /// @return the soup (outward in mm, vertices = contour points only), the step log, the counts
+/// @param[in] cancel          when set and true, the sewing stops at its next fill (Cancelled):
+///                            a piece's sewing can take a minute, the viewer's next change should
+///                            not wait for it
 /// @throws InputError for invalid options, a leaf id that is not a leaf of @p tree, or a patch
 ///         id outside @p cloud
+/// @throws Cancelled when @p cancel became true
 SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,
-                         const SewingOptions& options = {});
+                         const SewingOptions& options = {},
+                         const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace fm

@@ -30,8 +30,9 @@ struct SewingOptions {
   /// re-tiled crossing-aware. 0 turns the repair off. Rounds, >= 0.
   int repairRounds = 6;
 
-  /// The work the sewing of one piece may do, in exact crossing tests (triangle against
-  /// triangle) per contour point, over all its strategies, repair rounds and re-fills. Each fill
+  /// The work one sewing of a piece (sewFragment) may do, in exact crossing tests (triangle
+  /// against triangle) per contour point, over all its strategies, repair rounds and re-fills
+  /// (a slot retry is a new mesh of the piece, with a sewing of its own). Each fill
   /// has its own budget too; this one bounds their sum, which on a piece of noisy contours (a
   /// vertebra whose marrow is filled on some slices only) ran to minutes. Past it no fill
   /// searches further: the loops left open are closed by the fallback, no further repair round

@@ -83,7 +83,8 @@ TEST_F(Cli, MeshesThePatellaAndWritesTheReport) {
 // A piece whose sewing reaches its work limit is named on stderr, with the flag that raises it,
 // and flagged in the report; under the default limit the patella's is not.
 TEST_F(Cli, SaysWhenAPiecesSewingStoppedAtItsWorkLimit) {
-  const Result r = cli("mesh phantom:patella --quiet --sewing-effort 0.001 --out " + path("out") +
+  // The touching phantom's sewing makes about 150 tests per contour point.
+  const Result r = cli("mesh phantom:touching --quiet --sewing-effort 1 --out " + path("out") +
                        " --report " + path("report.json"));
   EXPECT_NE(r.output.find("stopped at its work limit"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--sewing-effort"), std::string::npos) << r.output;
@@ -91,7 +92,9 @@ TEST_F(Cli, SaysWhenAPiecesSewingStoppedAtItsWorkLimit) {
   const auto report = nlohmann::json::parse(in);
   ASSERT_EQ(report["pieces"].size(), 1u);
   EXPECT_TRUE(report["pieces"][0]["sewing"]["work_limit_reached"].get<bool>());
-  EXPECT_EQ(report["options"]["sewing.work_per_point"].get<double>(), 0.001);
+  EXPECT_EQ(report["options"]["sewing.work_per_point"].get<double>(), 1.0);
+  EXPECT_GE(report["pieces"][0]["sewing"]["crossing_tests"].get<std::size_t>(),
+            report["pieces"][0]["contour_points"].get<std::size_t>());
   const Result d = cli("mesh phantom:patella --quiet --out " + path("out2") + " --report " +
                        path("report2.json"));
   ASSERT_EQ(d.code, 0) << d.output;

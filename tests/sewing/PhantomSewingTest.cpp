@@ -1,6 +1,7 @@
 // The engine end to end on the project's phantoms: each true fragment label contoured slice by
 // slice (marching squares, outer contours only) and meshed. Staircase contours, thin cortices,
 // the condyles' notch and fracture surfaces are what real scans look like.
+#include "core/geometry/Error.h"
 #include "core/mesh/Validate.h"
 #include "core/phantom/Phantom.h"
 #include "core/sewing/MeshFragment.h"
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <iostream>
 
 namespace fm {
@@ -128,13 +130,32 @@ TEST(PhantomSewingWork, StopsAtThePiecesWorkLimitAndSaysSo) {
     tight.sewing.workPerPoint = static_cast<double>(c.crossingTests) / 10.0 /
                                 static_cast<double>(std::max<std::size_t>(cloud.size(), 1000));
     if (tight.sewing.workPerPoint <= 0) continue;
-    const SewingCounts& t = meshFragment(cloud, tight).sewing.counts;
+    const FragmentMesh cutShort = meshFragment(cloud, tight);
+    const SewingCounts& t = cutShort.sewing.counts;
     EXPECT_TRUE(t.workLimitReached) << f.name;
+    // What the search left open, the fallback closed.
+    EXPECT_TRUE(validate(cloud, cutShort.sewing.soup).closed) << f.name;
     EXPECT_EQ(1, t.strategiesRun) << f.name;
     EXPECT_LT(t.crossingTests, c.crossingTests) << f.name;
     ++cut;
   }
   EXPECT_GT(cut, 0u);
+}
+
+// The viewer's next option change need not wait for a sewing that takes a minute: the sewing
+// checks the caller's flag at each job and fill (meshFragment checks it nowhere else, so a flag
+// raised before the call is seen by the sewing's first job).
+TEST(PhantomSewingWork, StopsWhenTheCallerCancels) {
+  PhantomOptions options;
+  options.kind = PhantomKind::Patella;
+  options.noiseHu = 0;
+  const Phantom phantom = makePhantom(options);
+  const PointCloud cloud =
+      labelCloud(phantom.truth, static_cast<std::uint16_t>(phantom.fragments[0].label));
+  std::atomic<bool> cancel{true};
+  EXPECT_THROW(meshFragment(cloud, {}, &cancel), Cancelled);
+  cancel = false;
+  EXPECT_NO_THROW(meshFragment(cloud, {}, &cancel));
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, PhantomSewing,
