@@ -74,7 +74,16 @@ void FragmentTable::rebuild() {
     setItem(row, Label, readOnly(QString::number(m.contours().label)));
     setItem(row, Piece, readOnly(QString::number(m.contours().piece)));
     setItem(row, Voxels, readOnly(QString::number(m.contours().voxels)));
-    setItem(row, Triangles, readOnly(QString::number(m.sewing().soup.size())));
+    auto* triangles = readOnly(QString::number(m.sewing().soup.size()));
+    if (m.sewing().counts.workLimitReached) {
+      // The search was cut short: said where the mesh's size and checks are read.
+      triangles->setText(triangles->text() + QString::fromUtf8(" \u26a0"));
+      triangles->setToolTip(
+          tr("The sewing stopped at its work limit (Sewing effort): a longer "
+             "search may mend what a check finds; raise it, or set 0 for no "
+             "limit"));
+    }
+    setItem(row, Triangles, triangles);
     setItem(row, Closed, readOnly(m.report().closed ? tr("yes") : tr("no")));
     setItem(row, Manifold, readOnly(m.report().manifold ? tr("yes") : tr("no")));
   }
