@@ -40,11 +40,16 @@ PointCloud labelCloud(const LabelGrid& grid, std::uint16_t label) {
   return makePointCloud(fragment);
 }
 
-void expectEveryFragmentValid(PhantomKind kind) {
+/// The phantom of @p kind without CT noise (its true labels are what is contoured).
+Phantom noiselessPhantom(PhantomKind kind) {
   PhantomOptions options;
   options.kind = kind;
   options.noiseHu = 0;
-  const Phantom phantom = makePhantom(options);
+  return makePhantom(options);
+}
+
+void expectEveryFragmentValid(PhantomKind kind) {
+  const Phantom phantom = noiselessPhantom(kind);
   for (const PhantomFragment& f : phantom.fragments) {
     const PointCloud cloud = labelCloud(phantom.truth, static_cast<std::uint16_t>(f.label));
     const FragmentMesh mesh = meshFragment(cloud);
@@ -84,10 +89,7 @@ TEST_P(PhantomSewing, EveryFragmentIsClosedManifoldOutwardAndFreeOfIntersections
 // crossings its re-fill made; with it, the triangles around the defects are taken out and
 // re-tiled, and the step log still replays the soup.
 TEST(PhantomSewingRepair, TakesOutAndRetilesWhatTheHierarchyLeftCrossingOrPinched) {
-  PhantomOptions options;
-  options.kind = PhantomKind::Mixed;
-  options.noiseHu = 0;
-  const Phantom phantom = makePhantom(options);
+  const Phantom phantom = noiselessPhantom(PhantomKind::Mixed);
   std::size_t defectsWithout = 0, repaired = 0;
   for (const PhantomFragment& f : phantom.fragments) {
     const PointCloud cloud = labelCloud(phantom.truth, static_cast<std::uint16_t>(f.label));
@@ -111,10 +113,7 @@ TEST(PhantomSewingRepair, TakesOutAndRetilesWhatTheHierarchyLeftCrossingOrPinche
 // no second strategy; without a limit (0) it sews exactly as under the default one, which these
 // fragments never reach.
 TEST(PhantomSewingWork, StopsAtThePiecesWorkLimitAndSaysSo) {
-  PhantomOptions options;
-  options.kind = PhantomKind::Mixed;
-  options.noiseHu = 0;
-  const Phantom phantom = makePhantom(options);
+  const Phantom phantom = noiselessPhantom(PhantomKind::Mixed);
   std::size_t cut = 0;
   for (const PhantomFragment& f : phantom.fragments) {
     const PointCloud cloud = labelCloud(phantom.truth, static_cast<std::uint16_t>(f.label));
@@ -146,10 +145,7 @@ TEST(PhantomSewingWork, StopsAtThePiecesWorkLimitAndSaysSo) {
 // checks the caller's flag at each job and fill (meshFragment checks it nowhere else, so a flag
 // raised before the call is seen by the sewing's first job).
 TEST(PhantomSewingWork, StopsWhenTheCallerCancels) {
-  PhantomOptions options;
-  options.kind = PhantomKind::Patella;
-  options.noiseHu = 0;
-  const Phantom phantom = makePhantom(options);
+  const Phantom phantom = noiselessPhantom(PhantomKind::Patella);
   const PointCloud cloud =
       labelCloud(phantom.truth, static_cast<std::uint16_t>(phantom.fragments[0].label));
   std::atomic<bool> cancel{true};
