@@ -570,10 +570,12 @@ class ViewerTest : public QObject {
     QVERIFY2(why.contains("not a JSON object"), qPrintable(why));
 
     std::string future = text;
-    future.replace(future.find("\"version\": 1"), 12, "\"version\": 7");
+    const std::string version = "\"version\": " + std::to_string(kWorkspaceVersion);
+    QVERIFY(future.find(version) != std::string::npos);
+    future.replace(future.find(version), version.size(), "\"version\": 99");
     const auto fromTheFuture = write("future.json", future);
     why = refusal(fromTheFuture);
-    QVERIFY2(why.contains("newer FragMesh") && why.contains("version 7") &&
+    QVERIFY2(why.contains("newer FragMesh") && why.contains("version 99") &&
                  why.contains("update FragMesh"),
              qPrintable(why));
     why =
