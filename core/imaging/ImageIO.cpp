@@ -181,10 +181,6 @@ Study loadStudy(const fs::path& path, const LoadOptions& options) {
                      "' does not exist; give a DICOM folder or a volume file");
   if (fs::is_directory(path)) return readDicomStudy(path, options);
   if (lowerExtension(path) == ".dcm") return readDicomStudy(path.parent_path(), options);
-  if (options.seriesUid)
-    throw InputError("'" + path.string() +
-                     "' is a volume file, which holds one series: --series picks a series of a "
-                     "DICOM folder; leave it out");
   Study study;
   study.source = path;
   study.ct = readVolume<HuImage>(path, options);
