@@ -208,6 +208,10 @@ bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
   return false;
 }
 
+/// Added to the length of a saddle's bridge between two points of one contour (fillHole): far
+/// above any distance in mm, so such bridges rank after those joining two contours.
+constexpr double kSameContour = 1e6;
+
 /// Past this many fillHole calls a job gives up (see Sewer::fillBudget_).
 constexpr std::size_t kFillBudget = 2000;
 /// Past this many exact crossing tests a job gives up (see Sewer::crossTests_). The pelves'
@@ -463,6 +467,7 @@ class Sewer {
   SewingWork& work_;              ///< shared by the strategies' runs: crosses() counts into it
   bool inOverhang_ = false;       ///< fillOverhang is running (no nested ledges)
   bool polishing_ = false;        ///< polishStrayFans is re-filling (stray fans get ledges)
+  bool underLedge_ = false;       ///< filling the sides of a saddle's bridge of one contour
   int fillDepth_ = 0;             ///< fillHole calls on the stack
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
@@ -900,7 +905,7 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
   // polishing, where a stray fan is mostly found inside a saddle (the sub-hole a bridge leaves).
   if (inOverhang_) return false;
   if (search == LedgeSearch::Folds && (!strategy_.ledges || fillDepth_ != 1)) return false;
-  if (search == LedgeSearch::Strays && !polishing_) return false;
+  if (search == LedgeSearch::Strays && !polishing_ && !underLedge_) return false;
   const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
   if (runs.size() != 2) return false;
   inOverhang_ = true;
@@ -1011,7 +1016,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     // A fan over empty space or bone (a lobe of one slice reaching past the other's contour,
     // or a bay of one slice the other covers, tiled to a point or two across): the lobe or bay
     // capped flat instead, if that takes most of the stray area away. Only while polishing.
-    if (polishing_ && !inOverhang_) {
+    if ((polishing_ || underLedge_) && !inOverhang_) {
       if (const double stray = strayArea(*tiles, k);
           stray > kStrayArea &&
           fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray))
@@ -1046,24 +1051,46 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       if (runOf[i] == runOf[j] || cloud_[a].slice != cloud_[b].slice || a == b) continue;
       if (exists(a, b)) continue;
       double d = distanceMm(cloud_, a, b);
-      if (cloud_[a].contour == cloud_[b].contour) d += 1e6;
+      if (cloud_[a].contour == cloud_[b].contour) d += kSameContour;
       bridges.emplace_back(d, i, j);
     }
   // The closest bridges in the cleft first (bridgeInCleft), then the closest others; the first
   // whose two strips cross nothing wins. The cleft test runs on the closest few only: it walks
   // both slices' contours.
+  //
+  // Chords of one contour come after those joining two: a chord of one contour may leave its
+  // region. One in the cleft does not, though: it runs inside its own slice's region and
+  // outside the other's, under (or over) a ledge of bone that joins two branches on one slice
+  // only. When too few chords joining two contours lie in the cleft, the closest chords of one
+  // contour are examined too, and those in the cleft go before every bridge outside it. On
+  // abdomen-ct label 2 a bar of slice 5 joins two contours of slice 4 over empty space; every
+  // chord between those two cuts across the empty corner the bar goes round (up to 11.5 mm
+  // from marching cubes), while a chord across the bar lies under the bar itself.
   const std::size_t kBridgesTried = bridgesTried_;
+  constexpr double kOutside = 1e12;
   {
-    constexpr double kOutside = 1e12;
     const std::size_t limit = std::min(bridges.size(), 8 * kBridgesTried);
     std::partial_sort(bridges.begin(), bridges.begin() + static_cast<long>(limit), bridges.end());
     std::size_t examined = 0, inCleft = 0;
-    for (; examined < limit && inCleft < kBridgesTried; ++examined) {
-      auto& [d, bi, bj] = bridges[examined];
-      if (!strategy_.regionTests || bridgeInCleft(loop[bi], loop[bj], k))
-        ++inCleft;
-      else
-        d += kOutside;
+    auto examine = [&](std::size_t end) {
+      for (; examined < end && inCleft < kBridgesTried; ++examined) {
+        auto& [d, bi, bj] = bridges[examined];
+        if (!strategy_.regionTests || bridgeInCleft(loop[bi], loop[bj], k))
+          ++inCleft;
+        else
+          d += kOutside;
+      }
+    };
+    examine(limit);
+    if (strategy_.regionTests && inCleft < kBridgesTried) {
+      // The closest chords of one contour not yet examined, next.
+      const auto rest = bridges.begin() + static_cast<long>(examined);
+      const auto sameEnd = std::partition(
+          rest, bridges.end(), [](const auto& b) { return std::get<0>(b) >= kSameContour; });
+      const std::size_t more =
+          std::min(static_cast<std::size_t>(sameEnd - rest), 8 * kBridgesTried);
+      std::partial_sort(rest, rest + static_cast<long>(more), sameEnd);
+      examine(examined + more);
     }
     std::stable_sort(bridges.begin(), bridges.begin() + static_cast<long>(examined));
   }
@@ -1076,8 +1103,12 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
                                      loop.begin() + static_cast<long>(bj) + 1);
     std::vector<PointId> second(loop.begin() + static_cast<long>(bj), loop.end());
     second.insert(second.end(), loop.begin(), loop.begin() + static_cast<long>(bi) + 1);
-    return fillHole(first, k, out, polylines, branched) &&
-           fillHole(second, k, out, polylines, branched);
+    const bool was = underLedge_;
+    underLedge_ = was || (d >= kSameContour && d < kOutside);
+    const bool filled = fillHole(first, k, out, polylines, branched) &&
+                        fillHole(second, k, out, polylines, branched);
+    underLedge_ = was;
+    return filled;
   };
   const std::size_t before = out.size();
   const std::size_t polyBefore = polylines.size();
@@ -1090,9 +1121,34 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   // The search over bridges is exponential in the saddle's nesting: only the outermost saddle
   // of a fill compares its bridges, nested ones take the first that closes.
   if (strict_ || comparingBridges_) {
+    // A chord of one contour in the cleft (see above) closes the saddle under its ledge, but the
+    // strips from the rest of the ledge to the other slice may stand over empty space instead
+    // (a bar curving round a hole, abdomen-ct label 6). So it is kept only when its strips stray
+    // less (strayArea) than those of the first bridge joining two contours that fills.
+    auto oneContour = [&](std::size_t c) {
+      const double d = std::get<0>(bridges[c]);
+      return d >= kSameContour && d < kOutside;
+    };
     for (std::size_t c = 0; c < tried; ++c) {
-      if (tryBridge(c)) return true;
+      if (!tryBridge(c)) {
+        undo();
+        continue;
+      }
+      if (!oneContour(c)) return true;
+      const double stray = strayArea(std::span<const Triangle>(out).subspan(before), k);
       undo();
+      for (std::size_t o = c + 1; o < tried; ++o) {
+        if (oneContour(o)) continue;
+        if (tryBridge(o)) {
+          if (strayArea(std::span<const Triangle>(out).subspan(before), k) <= stray) return true;
+          undo();
+          break;
+        }
+        undo();
+      }
+      if (tryBridge(c)) return true;
+      undo();  // a replay cut short (the fill budget)
+      return false;
     }
     return false;
   }

@@ -1,6 +1,6 @@
 fragmesh_add_test(test_pipeline
   SOURCES LongBoneBalanceTest.cpp PipelineTest.cpp ParametersTest.cpp
-  LINKS fragmesh::pipeline fragmesh::phantom LABELS unit)
+  LINKS fragmesh::pipeline fragmesh::phantom fragmesh::compare LABELS unit)
 fragmesh_add_test(test_pipeline_realdata
   SOURCES RealDataMeshTest.cpp
   LINKS fragmesh::pipeline fragmesh::compare LABELS realdata)

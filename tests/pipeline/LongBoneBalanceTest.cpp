@@ -68,7 +68,9 @@ TEST(LongBonePhantom, SegmentedFromItsCtEachFragmentIsOneClosedPiece) {
   // whose least-area triangulation laid strips through the islands (322 crossing pairs, three
   // pieces). The ceiling is now ear-clipped in projection with the islands as holes. Where the
   // cavity has bone on the slice below too it is a slot one slice thin, whose floor and ceiling
-  // fall in one plane (4 crossing pairs): that slot is filled and the piece meshed again.
+  // fall in one plane (4 crossing pairs): that slot was filled (52 voxels) and the piece meshed
+  // again. Since saddles may be bridged under a bar of one contour (December 2026) the first
+  // sewing is valid and no slot is filled.
   Pipeline pipeline;
   runOnLongBone(pipeline, longBonePhantom(), false, {});
   ASSERT_FALSE(pipeline.pieces().empty());
@@ -88,17 +90,13 @@ TEST(LongBonePhantom, SegmentedFromItsCtEachFragmentIsOneClosedPiece) {
     EXPECT_EQ(0u, r.selfIntersections);
     EXPECT_TRUE(r.valid());
     if (i == 0) {
-      // The largest fragment: every contour point is a vertex, and only its slot was filled
-      // (52 voxels when this was written); the others needed no filling.
+      // The largest fragment: every contour point is a vertex.
       EXPECT_EQ(piece.cloud().size(), r.vertices);
-      EXPECT_GT(piece.contours().slotVoxelsFilled, 0);
-      EXPECT_LT(piece.contours().slotVoxelsFilled, 200);
       EXPECT_EQ(piece.contours().voxels, pipeline.mask(i).voxels);
-    } else {
-      EXPECT_EQ(0, piece.contours().slotVoxelsFilled);
     }
+    EXPECT_EQ(0, piece.contours().slotVoxelsFilled);
   }
-  // A run with nothing changed re-meshes nothing, the retried piece included.
+  // A run with nothing changed re-meshes nothing.
   std::vector<const FragmentMesher*> before;
   for (const auto& piece : pipeline.pieces()) before.push_back(piece.get());
   const std::size_t sewn = pipeline.pieces()[0]->runs()[index(Stage::Sewing)];

@@ -1,6 +1,8 @@
 #include "core/pipeline/Pipeline.h"
 
+#include "core/compare/MarchingCubes.h"
 #include "core/imaging/GridConversion.h"
+#include "core/mesh/Distance.h"
 #include "core/mesh/SelfIntersection.h"
 #include "core/mesh/Validate.h"
 #include "core/phantom/Phantom.h"
@@ -164,6 +166,44 @@ TEST(Pipeline, OneSliceFragmentsAreReportedNotMeshed) {
   EXPECT_NE(p.problems()[0].message.find("single slice"), std::string::npos)
       << p.problems()[0].message;
   EXPECT_TRUE(p.pieces().front()->report().valid());
+}
+
+TEST(Pipeline, ASaddleUnderABarIsClosedUnderTheBar) {
+  // Two blocks, joined on the upper slices by an L-shaped bar that goes round an empty corner.
+  // At the slice pair where the bar begins, one contour above (blocks and bar) meets two below:
+  // a saddle. Every chord between the two lower contours cuts across the empty corner: bridged
+  // there, the mesh stood 8.56 mm from marching cubes on this 1 mm grid. Bridged across the bar
+  // (a chord of the upper contour, inside it and over empty space), the bar's underside is
+  // capped flat and the mesh stays half a voxel from marching cubes.
+  LabelGrid labels;
+  labels.size = {40, 40, 8};
+  labels.voxels.assign(labels.count(), 0);
+  auto fill = [&](int k0, int k1, int j0, int j1, int i0, int i1) {
+    for (int k = k0; k < k1; ++k)
+      for (int j = j0; j < j1; ++j)
+        for (int i = i0; i < i1; ++i) labels.at(i, j, k) = 1;
+  };
+  fill(1, 7, 5, 12, 5, 12);    // block A
+  fill(1, 7, 26, 34, 24, 34);  // block B
+  fill(4, 7, 8, 10, 12, 30);   // the bar, along A's side...
+  fill(4, 7, 8, 28, 28, 30);   // ...and down to B
+  HuGrid ct;
+  ct.size = labels.size;
+  for (std::uint16_t l : labels.voxels) ct.voxels.push_back(l ? 1200.0f : -1000.0f);
+  Study s;
+  s.ct = toItkImage(ct);
+  Pipeline p;
+  p.setStudy(s, toItkImage(labels));
+  p.run();
+  ASSERT_EQ(p.pieces().size(), 1u);
+  const FragmentMesher& m = *p.pieces().front();
+  ASSERT_TRUE(m.report().valid());
+  EXPECT_EQ(m.report().vertices, m.cloud().size());
+  const McSurface mc = marchingCubesOfOuterContours(p.mask(0), m.cloud().frame);
+  const std::vector<Vec3> ours = positionsOf(m.cloud());
+  const DistanceReport d =
+      surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
+  EXPECT_LE(d.hausdorffMm, std::sqrt(3.0)) << "one voxel diagonal";
 }
 
 }  // namespace
