@@ -1104,7 +1104,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     std::vector<PointId> second(loop.begin() + static_cast<long>(bj), loop.end());
     second.insert(second.end(), loop.begin(), loop.begin() + static_cast<long>(bi) + 1);
     const bool was = underLedge_;
-    underLedge_ = was || (d >= kSameContour && d < kOutside);
+    underLedge_ = d >= kSameContour && d < kOutside;
     const bool filled = fillHole(first, k, out, polylines, branched) &&
                         fillHole(second, k, out, polylines, branched);
     underLedge_ = was;
@@ -1136,6 +1136,9 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       }
       if (!oneContour(c)) return true;
       const double stray = strayArea(std::span<const Triangle>(out).subspan(before), k);
+      const std::vector<Triangle> kept(out.begin() + static_cast<long>(before), out.end());
+      const std::vector<std::vector<PointId>> keptPolylines(
+          polylines.begin() + static_cast<long>(polyBefore), polylines.end());
       undo();
       for (std::size_t o = c + 1; o < tried; ++o) {
         if (oneContour(o)) continue;
@@ -1146,9 +1149,11 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
         }
         undo();
       }
-      if (tryBridge(c)) return true;
-      undo();  // a replay cut short (the fill budget)
-      return false;
+      // The bridge of one contour, as it was filled (the soup and guard are as they were then).
+      if (!guard_.tryAdd(kept)) return false;
+      out.insert(out.end(), kept.begin(), kept.end());
+      polylines.insert(polylines.end(), keptPolylines.begin(), keptPolylines.end());
+      return true;
     }
     return false;
   }
@@ -1587,8 +1592,21 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
     }
     whole = std::move(facingSomething);
   }
-  // First the plain rings: a whole contour facing exactly one whole contour that faces only it.
+  // First the plain rings: a whole contour facing exactly one whole contour that faces only it,
+  // and neither facing any other contour of the other slice (one tiled already, whose hole is
+  // open here). A contour that also faces such a contour is a branch: joined to the ring, the
+  // hole would stay apart from it, and the two would be sewn as separate shells (abdomen-ct
+  // label 3: the end of a thin spur overlaps the body's contour on the next slice by a voxel,
+  // and paired with the spur's own contour there alone it made a second component).
   {
+    auto facesOnlyOne = [&](const std::vector<PointId>& contour) {
+      const int other = sliceOf(contour) == k ? k + 1 : k;
+      std::size_t faced = 0;
+      if (auto it = contoursBySlice_.find(other); it != contoursBySlice_.end())
+        for (std::uint32_t c : it->second)
+          if (interiorsOverlap(cloud_, contour, contourIds(c)) && ++faced > 1) return false;
+      return true;
+    };
     std::vector<std::vector<std::size_t>> facing(whole.size());
     for (std::size_t a = 0; a < whole.size(); ++a)
       for (std::size_t b = 0; b < whole.size(); ++b)
@@ -1600,6 +1618,7 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
       if (joined[a] || facing[a].size() != 1) continue;
       const std::size_t b = facing[a][0];
       if (joined[b] || facing[b].size() != 1) continue;
+      if (strategy_.regionTests && (!facesOnlyOne(whole[a]) || !facesOnlyOne(whole[b]))) continue;
       std::vector<PointId> loop = whole[b];
       keyhole(loop, whole[a]);
       open.push_back(std::move(loop));

@@ -9,6 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <vector>
+
 namespace fm {
 namespace {
 
@@ -168,6 +172,29 @@ TEST(Pipeline, OneSliceFragmentsAreReportedNotMeshed) {
   EXPECT_TRUE(p.pieces().front()->report().valid());
 }
 
+/// A box of voxels [i0, i1) x [j0, j1) x [k0, k1).
+struct Box {
+  int i0, i1, j0, j1, k0, k1;
+};
+
+/// The pipeline run on the given labels (label 1 on each box) of a 1 mm grid, and its CT.
+void runOnBoxes(Pipeline& p, const std::array<int, 3>& size, const std::vector<Box>& boxes) {
+  LabelGrid labels;
+  labels.size = size;
+  labels.voxels.assign(labels.count(), 0);
+  for (const Box& b : boxes)
+    for (int k = b.k0; k < b.k1; ++k)
+      for (int j = b.j0; j < b.j1; ++j)
+        for (int i = b.i0; i < b.i1; ++i) labels.at(i, j, k) = 1;
+  HuGrid ct;
+  ct.size = labels.size;
+  for (std::uint16_t l : labels.voxels) ct.voxels.push_back(l ? 1200.0f : -1000.0f);
+  Study s;
+  s.ct = toItkImage(ct);
+  p.setStudy(s, toItkImage(labels));
+  p.run();
+}
+
 TEST(Pipeline, ASaddleUnderABarIsClosedUnderTheBar) {
   // Two blocks, joined on the upper slices by an L-shaped bar that goes round an empty corner.
   // At the slice pair where the bar begins, one contour above (blocks and bar) meets two below:
@@ -175,26 +202,12 @@ TEST(Pipeline, ASaddleUnderABarIsClosedUnderTheBar) {
   // there, the mesh stood 8.56 mm from marching cubes on this 1 mm grid. Bridged across the bar
   // (a chord of the upper contour, inside it and over empty space), the bar's underside is
   // capped flat and the mesh stays half a voxel from marching cubes.
-  LabelGrid labels;
-  labels.size = {40, 40, 8};
-  labels.voxels.assign(labels.count(), 0);
-  auto fill = [&](int k0, int k1, int j0, int j1, int i0, int i1) {
-    for (int k = k0; k < k1; ++k)
-      for (int j = j0; j < j1; ++j)
-        for (int i = i0; i < i1; ++i) labels.at(i, j, k) = 1;
-  };
-  fill(1, 7, 5, 12, 5, 12);    // block A
-  fill(1, 7, 26, 34, 24, 34);  // block B
-  fill(4, 7, 8, 10, 12, 30);   // the bar, along A's side...
-  fill(4, 7, 8, 28, 28, 30);   // ...and down to B
-  HuGrid ct;
-  ct.size = labels.size;
-  for (std::uint16_t l : labels.voxels) ct.voxels.push_back(l ? 1200.0f : -1000.0f);
-  Study s;
-  s.ct = toItkImage(ct);
   Pipeline p;
-  p.setStudy(s, toItkImage(labels));
-  p.run();
+  runOnBoxes(p, {40, 40, 8},
+             {{5, 12, 5, 12, 1, 7},     // block A
+              {24, 34, 26, 34, 1, 7},   // block B
+              {12, 30, 8, 10, 4, 7},    // the bar, along A's side...
+              {28, 30, 8, 28, 4, 7}});  // ...and down to B
   ASSERT_EQ(p.pieces().size(), 1u);
   const FragmentMesher& m = *p.pieces().front();
   ASSERT_TRUE(m.report().valid());
@@ -204,6 +217,23 @@ TEST(Pipeline, ASaddleUnderABarIsClosedUnderTheBar) {
   const DistanceReport d =
       surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
   EXPECT_LE(d.hausdorffMm, std::sqrt(3.0)) << "one voxel diagonal";
+}
+
+TEST(Pipeline, ASpurTouchingTheBodyOnTheNextSliceIsOneComponent) {
+  // A spur beside a block starts one slice lower than the block's tongue that reaches it: its
+  // first contour overlaps its own contour above and, by one voxel, the block's. Paired with its
+  // own alone (a plain ring), the spur was sewn as a second shell; it is a branch.
+  Pipeline p;
+  runOnBoxes(p, {24, 20, 9},
+             {{2, 11, 2, 11, 1, 8},    // the block
+              {12, 16, 2, 6, 3, 4},    // the spur's first slice
+              {14, 16, 2, 5, 4, 8},    // the spur above it
+              {11, 13, 5, 6, 4, 5}});  // the block's tongue, over the spur's first slice
+  ASSERT_EQ(p.pieces().size(), 1u);
+  const MeshReport& r = p.pieces().front()->report();
+  EXPECT_TRUE(r.valid());
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_EQ(r.vertices, p.pieces().front()->cloud().size());
 }
 
 }  // namespace
