@@ -179,20 +179,21 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     EXPECT_TRUE(r.manifold);
     EXPECT_TRUE(r.outward);
     EXPECT_EQ(r.selfIntersections, 0u);
+    EXPECT_EQ(r.components, 1u);
     closed += r.closed;
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
     single += r.components == 1;
   }
-  // Measured (2026-12-13, fifth session): 17 large pieces, all closed, manifold and free of
-  // crossings; 16 of them one component (label 3 keeps an island; label 5's joins through the
-  // overlap merge).
+  // Measured (2026-12-20, fourteenth session): 17 large pieces, all closed, manifold, free of
+  // crossings and of one component (label 3 kept an island until the plain-ring rule checked
+  // the other contours its contours face; label 5's joins through the overlap merge).
   std::printf(
       "abdomen: %zu large pieces, %zu closed, %zu valid, %zu of one component; %zu flat "
       "pieces dropped\n",
       large, closed, valid, single, flatDropped);
   EXPECT_GE(large, 15u);
   EXPECT_EQ(valid, large);
-  EXPECT_GE(single + 1, large);
+  EXPECT_EQ(single, large);
 }
 
 }  // namespace
