@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -901,11 +902,14 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
                          std::vector<std::vector<PointId>>& polylines, bool& branched,
                          LedgeSearch search, double strayBefore) {
   // Folds: only for a hole as the plan traced it: inside a saddle's bridge trials the search
-  // would run once per bridge tried, and the bridges have their own choice. Strays: only while
-  // polishing, where a stray fan is mostly found inside a saddle (the sub-hole a bridge leaves).
+  // would run once per bridge tried, and the bridges have their own choice. Strays: while
+  // polishing, where a stray fan is mostly found inside a saddle (the sub-hole a bridge leaves),
+  // and on the two sides of a bridge under a bar (underLedge_), whose strips reach along the
+  // rest of the bar; not in the strategies without ledges.
   if (inOverhang_) return false;
   if (search == LedgeSearch::Folds && (!strategy_.ledges || fillDepth_ != 1)) return false;
-  if (search == LedgeSearch::Strays && !polishing_ && !underLedge_) return false;
+  if (search == LedgeSearch::Strays && !polishing_ && !(underLedge_ && strategy_.ledges))
+    return false;
   const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
   if (runs.size() != 2) return false;
   inOverhang_ = true;
@@ -1015,8 +1019,9 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     if (!tiles) return false;
     // A fan over empty space or bone (a lobe of one slice reaching past the other's contour,
     // or a bay of one slice the other covers, tiled to a point or two across): the lobe or bay
-    // capped flat instead, if that takes most of the stray area away. Only while polishing.
-    if ((polishing_ || underLedge_) && !inOverhang_) {
+    // capped flat instead, if that takes most of the stray area away. While polishing, and
+    // beside a bridge under a bar (fillOverhang).
+    if ((polishing_ || (underLedge_ && strategy_.ledges)) && !inOverhang_) {
       if (const double stray = strayArea(*tiles, k);
           stray > kStrayArea &&
           fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray))
@@ -1044,7 +1049,9 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       runOf[at] = r;
     }
   }
-  std::vector<std::tuple<double, std::size_t, std::size_t>> bridges;
+  // Each bridge: its length (ranked), its two loop positions, and whether it is a chord of one
+  // contour found in the cleft (a bridge under a bar, below).
+  std::vector<std::tuple<double, std::size_t, std::size_t, bool>> bridges;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
       const PointId a = loop[i], b = loop[j];
@@ -1052,7 +1059,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
       if (exists(a, b)) continue;
       double d = distanceMm(cloud_, a, b);
       if (cloud_[a].contour == cloud_[b].contour) d += kSameContour;
-      bridges.emplace_back(d, i, j);
+      bridges.emplace_back(d, i, j, false);
     }
   // The closest bridges in the cleft first (bridgeInCleft), then the closest others; the first
   // whose two strips cross nothing wins. The cleft test runs on the closest few only: it walks
@@ -1060,9 +1067,10 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   //
   // Chords of one contour come after those joining two: a chord of one contour may leave its
   // region. One in the cleft does not, though: it runs inside its own slice's region and
-  // outside the other's, under (or over) a ledge of bone that joins two branches on one slice
+  // outside the other's, under (or over) a bar of bone that joins two branches on one slice
   // only. When too few chords joining two contours lie in the cleft, the closest chords of one
-  // contour are examined too, and those in the cleft go before every bridge outside it. On
+  // contour are examined too, and those in the cleft (flagged: a bridge under a bar) go before
+  // every bridge outside it. On
   // abdomen-ct label 2 a bar of slice 5 joins two contours of slice 4 over empty space; every
   // chord between those two cuts across the empty corner the bar goes round (up to 11.5 mm
   // from marching cubes), while a chord across the bar lies under the bar itself.
@@ -1074,11 +1082,15 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     std::size_t examined = 0, inCleft = 0;
     auto examine = [&](std::size_t end) {
       for (; examined < end && inCleft < kBridgesTried; ++examined) {
-        auto& [d, bi, bj] = bridges[examined];
-        if (!strategy_.regionTests || bridgeInCleft(loop[bi], loop[bj], k))
+        auto& [d, bi, bj, underBar] = bridges[examined];
+        if (!strategy_.regionTests) {
           ++inCleft;
-        else
+        } else if (bridgeInCleft(loop[bi], loop[bj], k)) {
+          ++inCleft;
+          underBar = d >= kSameContour;
+        } else {
           d += kOutside;
+        }
       }
     };
     examine(limit);
@@ -1098,13 +1110,13 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   // tried and the one whose strips cross the fewest triangles of the slab (and each other) is
   // kept: the first one that closes may fold through a whole branch.
   auto tryBridge = [&](std::size_t c) {
-    const auto [d, bi, bj] = bridges[c];
+    const auto [d, bi, bj, underBar] = bridges[c];
     const std::vector<PointId> first(loop.begin() + static_cast<long>(bi),
                                      loop.begin() + static_cast<long>(bj) + 1);
     std::vector<PointId> second(loop.begin() + static_cast<long>(bj), loop.end());
     second.insert(second.end(), loop.begin(), loop.begin() + static_cast<long>(bi) + 1);
     const bool was = underLedge_;
-    underLedge_ = d >= kSameContour && d < kOutside;
+    underLedge_ = underBar;
     const bool filled = fillHole(first, k, out, polylines, branched) &&
                         fillHole(second, k, out, polylines, branched);
     underLedge_ = was;
@@ -1125,23 +1137,23 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     // strips from the rest of the ledge to the other slice may stand over empty space instead
     // (a bar curving round a hole, abdomen-ct label 6). So it is kept only when its strips stray
     // less (strayArea) than those of the first bridge joining two contours that fills.
-    auto oneContour = [&](std::size_t c) {
-      const double d = std::get<0>(bridges[c]);
-      return d >= kSameContour && d < kOutside;
-    };
+    auto underBar = [&](std::size_t c) { return std::get<3>(bridges[c]); };
     for (std::size_t c = 0; c < tried; ++c) {
+      const std::size_t fillsBefore = result_.counts.crossingFills;
       if (!tryBridge(c)) {
         undo();
         continue;
       }
-      if (!oneContour(c)) return true;
+      if (!underBar(c)) return true;
       const double stray = strayArea(std::span<const Triangle>(out).subspan(before), k);
       const std::vector<Triangle> kept(out.begin() + static_cast<long>(before), out.end());
       const std::vector<std::vector<PointId>> keptPolylines(
           polylines.begin() + static_cast<long>(polyBefore), polylines.end());
+      const std::size_t keptFills = result_.counts.crossingFills;
       undo();
+      result_.counts.crossingFills = fillsBefore;  // the other bridge's trial, on its own
       for (std::size_t o = c + 1; o < tried; ++o) {
-        if (oneContour(o)) continue;
+        if (underBar(o)) continue;
         if (tryBridge(o)) {
           if (strayArea(std::span<const Triangle>(out).subspan(before), k) <= stray) return true;
           undo();
@@ -1149,10 +1161,14 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
         }
         undo();
       }
-      // The bridge of one contour, as it was filled (the soup and guard are as they were then).
-      if (!guard_.tryAdd(kept)) return false;
+      // The bridge under the bar, as it was filled: the soup and the guard are as they were
+      // then, so its triangles go back in as they were accepted.
+      const bool added = guard_.tryAdd(kept);
+      assert(added && "a fill accepted before is refused on the same soup");
+      if (!added) return false;
       out.insert(out.end(), kept.begin(), kept.end());
       polylines.insert(polylines.end(), keptPolylines.begin(), keptPolylines.end());
+      result_.counts.crossingFills = keptFills;
       return true;
     }
     return false;
@@ -1191,7 +1207,8 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
 /// boundary loop, its crossings checked against the slice pair and, for the cap, the neighbouring
 /// pair; and the whole polish is undone should the final check find a crossing. During the
 /// sewing itself the same caps started cascades (a cap changes which half-edges later fills may
-/// use), so they wait until here.
+/// use), so they wait until here; only the sides of a bridge under a bar, where the bar's
+/// underside is the surface, get them at once.
 void Sewer::polishStrayFans() {
   const SewingResult saved = result_;
   const std::size_t steps = result_.steps.size();
@@ -1599,12 +1616,20 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
   // label 3: the end of a thin spur overlaps the body's contour on the next slice by a voxel,
   // and paired with the spur's own contour there alone it made a second component).
   {
-    auto facesOnlyOne = [&](const std::vector<PointId>& contour) {
+    // Whether @p contour faces no contour of the other slice but @p partner's.
+    auto facesOnly = [&](const std::vector<PointId>& contour, const std::vector<PointId>& partner) {
       const int other = sliceOf(contour) == k ? k + 1 : k;
-      std::size_t faced = 0;
+      Eigen::AlignedBox2d box;
+      for (PointId v : contour) box.extend(cloud_[v].grid);
       if (auto it = contoursBySlice_.find(other); it != contoursBySlice_.end())
-        for (std::uint32_t c : it->second)
-          if (interiorsOverlap(cloud_, contour, contourIds(c)) && ++faced > 1) return false;
+        for (std::uint32_t c : it->second) {
+          if (c == cloud_[partner[0]].contour) continue;
+          Eigen::AlignedBox2d near;
+          for (PointId v = cloud_.contourStart[c]; v < cloud_.contourStart[c + 1]; ++v)
+            near.extend(cloud_[v].grid);
+          if (box.intersects(near) && interiorsOverlap(cloud_, contour, contourIds(c)))
+            return false;
+        }
       return true;
     };
     std::vector<std::vector<std::size_t>> facing(whole.size());
@@ -1618,7 +1643,9 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
       if (joined[a] || facing[a].size() != 1) continue;
       const std::size_t b = facing[a][0];
       if (joined[b] || facing[b].size() != 1) continue;
-      if (strategy_.regionTests && (!facesOnlyOne(whole[a]) || !facesOnlyOne(whole[b]))) continue;
+      if (strategy_.regionTests &&
+          (!facesOnly(whole[a], whole[b]) || !facesOnly(whole[b], whole[a])))
+        continue;
       std::vector<PointId> loop = whole[b];
       keyhole(loop, whole[a]);
       open.push_back(std::move(loop));

@@ -37,8 +37,8 @@ struct SewingOptions {
   /// vertebra whose marrow is filled on some slices only) ran to minutes. Past it no fill
   /// searches further: the loops left open are closed by the fallback, no further repair round
   /// or strategy starts, and SewingCounts::workLimitReached says so. The pelves' pieces make
-  /// under 100 tests per point, abdomen-ct's costliest about 12 000 over its four
-  /// strategies, the long-bone phantom's shaft 12 000 in its first.
+  /// under 100 tests per point, abdomen-ct's costliest about 12 400 over its four
+  /// strategies, the long-bone phantom's shaft 3 200 (December 2026).
   /// A piece is given at least 1000 points' worth. 0 = no limit. Tests per point, >= 0.
   double workPerPoint = 20'000;
 

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace fm {
@@ -177,15 +178,8 @@ struct Box {
   int i0, i1, j0, j1, k0, k1;
 };
 
-/// The pipeline run on the given labels (label 1 on each box) of a 1 mm grid, and its CT.
-void runOnBoxes(Pipeline& p, const std::array<int, 3>& size, const std::vector<Box>& boxes) {
-  LabelGrid labels;
-  labels.size = size;
-  labels.voxels.assign(labels.count(), 0);
-  for (const Box& b : boxes)
-    for (int k = b.k0; k < b.k1; ++k)
-      for (int j = b.j0; j < b.j1; ++j)
-        for (int i = b.i0; i < b.i1; ++i) labels.at(i, j, k) = 1;
+/// The pipeline run on @p labels (1 mm grid) as given, with a CT of bone where they are.
+void runOnLabels(Pipeline& p, const LabelGrid& labels) {
   HuGrid ct;
   ct.size = labels.size;
   for (std::uint16_t l : labels.voxels) ct.voxels.push_back(l ? 1200.0f : -1000.0f);
@@ -195,13 +189,25 @@ void runOnBoxes(Pipeline& p, const std::array<int, 3>& size, const std::vector<B
   p.run();
 }
 
+/// The pipeline run on label 1 over each box of a 1 mm grid.
+void runOnBoxes(Pipeline& p, const std::array<int, 3>& size, const std::vector<Box>& boxes) {
+  LabelGrid labels;
+  labels.size = size;
+  labels.voxels.assign(labels.count(), 0);
+  for (const Box& b : boxes)
+    for (int k = b.k0; k < b.k1; ++k)
+      for (int j = b.j0; j < b.j1; ++j)
+        for (int i = b.i0; i < b.i1; ++i) labels.at(i, j, k) = 1;
+  runOnLabels(p, labels);
+}
+
 TEST(Pipeline, ASaddleUnderABarIsClosedUnderTheBar) {
   // Two blocks, joined on the upper slices by an L-shaped bar that goes round an empty corner.
   // At the slice pair where the bar begins, one contour above (blocks and bar) meets two below:
   // a saddle. Every chord between the two lower contours cuts across the empty corner: bridged
   // there, the mesh stood 8.56 mm from marching cubes on this 1 mm grid. Bridged across the bar
   // (a chord of the upper contour, inside it and over empty space), the bar's underside is
-  // capped flat and the mesh stays half a voxel from marching cubes.
+  // capped flat and the mesh stays within a voxel diagonal of marching cubes (0.5 mm measured).
   Pipeline p;
   runOnBoxes(p, {40, 40, 8},
              {{5, 12, 5, 12, 1, 7},     // block A
@@ -212,6 +218,7 @@ TEST(Pipeline, ASaddleUnderABarIsClosedUnderTheBar) {
   const FragmentMesher& m = *p.pieces().front();
   ASSERT_TRUE(m.report().valid());
   EXPECT_EQ(m.report().vertices, m.cloud().size());
+  EXPECT_EQ(m.sewing().counts.strategy, 0) << "with the first strategy";
   const McSurface mc = marchingCubesOfOuterContours(p.mask(0), m.cloud().frame);
   const std::vector<Vec3> ours = positionsOf(m.cloud());
   const DistanceReport d =
@@ -234,6 +241,40 @@ TEST(Pipeline, ASpurTouchingTheBodyOnTheNextSliceIsOneComponent) {
   EXPECT_TRUE(r.valid());
   EXPECT_EQ(r.components, 1u);
   EXPECT_EQ(r.vertices, p.pieces().front()->cloud().size());
+  EXPECT_EQ(p.pieces().front()->sewing().counts.strategy, 0) << "with the first strategy";
+}
+
+TEST(Pipeline, ASlotOneSliceThinIsFilledAndThePieceMeshedAgain) {
+  // A disk of bone on five slices; on the middle one, a ring of cortex two voxels thick, open to
+  // the outside through a three-voxel gap, round an empty cavity with specks of bone in it. The
+  // cavity has bone above and below: a slot one slice thin, whose floor and ceiling fall in one
+  // plane. The first mesh crosses itself there; the slot is filled and the piece meshed again.
+  LabelGrid labels;
+  labels.size = {40, 40, 7};
+  labels.voxels.assign(labels.count(), 0);
+  for (int k = 1; k < 6; ++k)
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 40; ++i) {
+        const double r = std::hypot(j - 20.0, i - 20.0);
+        const bool inGap = std::abs(j - 20) <= 1 && i > 20;
+        if (r <= 12 && (k != 3 || (r >= 10 && !inGap))) labels.at(i, j, k) = 1;
+      }
+  for (const auto& [j, i] : {std::pair{17, 17}, {23, 22}, {20, 14}})  // the specks
+    for (int dj = 0; dj < 2; ++dj)
+      for (int di = 0; di < 2; ++di) labels.at(i + di, j + dj, 3) = 1;
+  Pipeline p;
+  runOnLabels(p, labels);
+  ASSERT_EQ(p.pieces().size(), 1u);
+  const FragmentMesher& m = *p.pieces().front();
+  EXPECT_TRUE(m.report().valid());
+  EXPECT_EQ(m.report().components, 1u);
+  EXPECT_GT(m.contours().slotVoxelsFilled, 0);
+  // A run with nothing changed re-meshes nothing, the retried piece included.
+  const FragmentMesher* before = p.pieces().front().get();
+  const std::size_t sewn = before->runs()[index(Stage::Sewing)];
+  p.run();
+  EXPECT_EQ(before, p.pieces().front().get());
+  EXPECT_EQ(sewn, p.pieces().front()->runs()[index(Stage::Sewing)]);
 }
 
 }  // namespace
