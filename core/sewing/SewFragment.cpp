@@ -361,7 +361,9 @@ class Sewer {
   /// The ids of contour @p c, in loop order.
   std::vector<PointId> contourIds(std::uint32_t c) const;
   /// The first contour of @p slice whose region overlaps @p contour's (interiorsOverlap).
-  std::optional<std::uint32_t> facedContour(std::span<const PointId> contour, int slice) const;
+  /// Skips contour @p except (a partner already known).
+  std::optional<std::uint32_t> facedContour(std::span<const PointId> contour, int slice,
+                                            std::optional<std::uint32_t> except = {}) const;
   /// Whether @p p (grid coordinates) lies inside the region of @p slice's contours.
   bool insideSlice(const Vec2& p, int slice) const;
   /// The projected area (grid units) of @p tris' wide slice-pair triangles that stand where no
@@ -468,7 +470,7 @@ class Sewer {
   SewingWork& work_;              ///< shared by the strategies' runs: crosses() counts into it
   bool inOverhang_ = false;       ///< fillOverhang is running (no nested ledges)
   bool polishing_ = false;        ///< polishStrayFans is re-filling (stray fans get ledges)
-  bool underLedge_ = false;       ///< filling the sides of a saddle's bridge of one contour
+  bool underBar_ = false;         ///< filling the two sides of a saddle's bridge under a bar
   int fillDepth_ = 0;             ///< fillHole calls on the stack
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
@@ -830,11 +832,19 @@ std::vector<PointId> Sewer::contourIds(std::uint32_t c) const {
   return ids;
 }
 
-std::optional<std::uint32_t> Sewer::facedContour(std::span<const PointId> contour,
-                                                 int slice) const {
+std::optional<std::uint32_t> Sewer::facedContour(std::span<const PointId> contour, int slice,
+                                                 std::optional<std::uint32_t> except) const {
+  Eigen::AlignedBox2d box;
+  for (PointId v : contour) box.extend(cloud_[v].grid);
   if (auto it = contoursBySlice_.find(slice); it != contoursBySlice_.end())
-    for (std::uint32_t c : it->second)
-      if (interiorsOverlap(cloud_, contour, contourIds(c))) return c;
+    for (std::uint32_t c : it->second) {
+      if (c == except) continue;
+      // Regions whose boxes are apart cannot overlap: the exact test walks both contours.
+      Eigen::AlignedBox2d near;
+      for (PointId v = cloud_.contourStart[c]; v < cloud_.contourStart[c + 1]; ++v)
+        near.extend(cloud_[v].grid);
+      if (box.intersects(near) && interiorsOverlap(cloud_, contour, contourIds(c))) return c;
+    }
   return std::nullopt;
 }
 
@@ -904,11 +914,11 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
   // Folds: only for a hole as the plan traced it: inside a saddle's bridge trials the search
   // would run once per bridge tried, and the bridges have their own choice. Strays: while
   // polishing, where a stray fan is mostly found inside a saddle (the sub-hole a bridge leaves),
-  // and on the two sides of a bridge under a bar (underLedge_), whose strips reach along the
+  // and on the two sides of a bridge under a bar (underBar_), whose strips reach along the
   // rest of the bar; not in the strategies without ledges.
   if (inOverhang_) return false;
   if (search == LedgeSearch::Folds && (!strategy_.ledges || fillDepth_ != 1)) return false;
-  if (search == LedgeSearch::Strays && !polishing_ && !(underLedge_ && strategy_.ledges))
+  if (search == LedgeSearch::Strays && !polishing_ && !(underBar_ && strategy_.ledges))
     return false;
   const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
   if (runs.size() != 2) return false;
@@ -1021,7 +1031,7 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
     // or a bay of one slice the other covers, tiled to a point or two across): the lobe or bay
     // capped flat instead, if that takes most of the stray area away. While polishing, and
     // beside a bridge under a bar (fillOverhang).
-    if ((polishing_ || (underLedge_ && strategy_.ledges)) && !inOverhang_) {
+    if ((polishing_ || (underBar_ && strategy_.ledges)) && !inOverhang_) {
       if (const double stray = strayArea(*tiles, k);
           stray > kStrayArea &&
           fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray))
@@ -1070,13 +1080,12 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   // outside the other's, under (or over) a bar of bone that joins two branches on one slice
   // only. When too few chords joining two contours lie in the cleft, the closest chords of one
   // contour are examined too, and those in the cleft (flagged: a bridge under a bar) go before
-  // every bridge outside it. On
-  // abdomen-ct label 2 a bar of slice 5 joins two contours of slice 4 over empty space; every
-  // chord between those two cuts across the empty corner the bar goes round (up to 11.5 mm
-  // from marching cubes), while a chord across the bar lies under the bar itself.
+  // every bridge outside it. On abdomen-ct label 2 a bar of slice 5 joins two contours of slice
+  // 4 over empty space; every chord between those two cuts across the empty corner the bar goes
+  // round (up to 11.5 mm from marching cubes), while a chord across the bar lies under the bar.
   const std::size_t kBridgesTried = bridgesTried_;
-  constexpr double kOutside = 1e12;
   {
+    constexpr double kOutside = 1e12;
     const std::size_t limit = std::min(bridges.size(), 8 * kBridgesTried);
     std::partial_sort(bridges.begin(), bridges.begin() + static_cast<long>(limit), bridges.end());
     std::size_t examined = 0, inCleft = 0;
@@ -1115,11 +1124,11 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
                                      loop.begin() + static_cast<long>(bj) + 1);
     std::vector<PointId> second(loop.begin() + static_cast<long>(bj), loop.end());
     second.insert(second.end(), loop.begin(), loop.begin() + static_cast<long>(bi) + 1);
-    const bool was = underLedge_;
-    underLedge_ = underBar;
+    const bool was = underBar_;
+    underBar_ = underBar;
     const bool filled = fillHole(first, k, out, polylines, branched) &&
                         fillHole(second, k, out, polylines, branched);
-    underLedge_ = was;
+    underBar_ = was;
     return filled;
   };
   const std::size_t before = out.size();
@@ -1616,21 +1625,9 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
   // label 3: the end of a thin spur overlaps the body's contour on the next slice by a voxel,
   // and paired with the spur's own contour there alone it made a second component).
   {
-    // Whether @p contour faces no contour of the other slice but @p partner's.
+    // Whether @p contour faces no contour of the other slice but @p partner.
     auto facesOnly = [&](const std::vector<PointId>& contour, const std::vector<PointId>& partner) {
-      const int other = sliceOf(contour) == k ? k + 1 : k;
-      Eigen::AlignedBox2d box;
-      for (PointId v : contour) box.extend(cloud_[v].grid);
-      if (auto it = contoursBySlice_.find(other); it != contoursBySlice_.end())
-        for (std::uint32_t c : it->second) {
-          if (c == cloud_[partner[0]].contour) continue;
-          Eigen::AlignedBox2d near;
-          for (PointId v = cloud_.contourStart[c]; v < cloud_.contourStart[c + 1]; ++v)
-            near.extend(cloud_[v].grid);
-          if (box.intersects(near) && interiorsOverlap(cloud_, contour, contourIds(c)))
-            return false;
-        }
-      return true;
+      return !facedContour(contour, sliceOf(partner), cloud_[partner[0]].contour);
     };
     std::vector<std::vector<std::size_t>> facing(whole.size());
     for (std::size_t a = 0; a < whole.size(); ++a)

@@ -193,6 +193,7 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
       large, closed, valid, single, flatDropped);
   EXPECT_GE(large, 15u);
   EXPECT_EQ(valid, large);
+  EXPECT_EQ(single, large);
 }
 
 }  // namespace
