@@ -387,6 +387,14 @@ class Sewer {
   void runJob(const Job& job);
   bool fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                 std::vector<std::vector<PointId>>& polylines, bool& branched);
+  /// fillHole's work, past the look-up of the sub-holes that failed before (failedFills_).
+  bool fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                    std::vector<std::vector<PointId>>& polylines, bool& branched);
+  /// The key of a fill attempt in failedFills_: what its outcome depends on (see fillHole).
+  std::vector<PointId> fillKey(const std::vector<PointId>& loop) const;
+  bool fillBudgetsLeft() const {
+    return fillBudget_ > 0 && crossTests_ <= kCrossTestBudget && !work_.spent();
+  }
   void runFallback();
   /// Joins @p hole (a loop inside @p loop's projection, of the other orientation) to @p loop by
   /// the shortest bridge that leaves both into the region between them and whose projection meets
@@ -443,8 +451,15 @@ class Sewer {
   /// job gives up too. The fill count alone lets a saddle in a crowded slice pair retry wide
   /// fills a thousand times.
   mutable std::size_t crossTests_ = 0;
+  /// The current job's fill attempts that failed with budget left, by fillKey, with what each
+  /// cost (fillHole calls, exact crossing tests); a repeat fails at once and is charged as much.
+  struct FailedFill {
+    std::size_t fills = 0, tests = 0;
+  };
+  std::map<std::vector<PointId>, FailedFill> failedFills_;
   /// A job's (or a re-fill's) fills start with the whole of both budgets.
   void resetFillBudgets() {
+    failedFills_.clear();
     fillBudget_ = kFillBudget;
     crossTests_ = 0;
   }
@@ -994,7 +1009,54 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
 bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                      std::vector<std::vector<PointId>>& polylines, bool& branched) {
   work_.stopIfCancelled();
-  if (fillBudget_ == 0 || crossTests_ > kCrossTestBudget || work_.spent()) return false;
+  if (!fillBudgetsLeft() || loop.empty()) return false;
+  // A saddle's search backtracks: a sub-hole met under one choice of bridges comes again under
+  // another (on abdomen-dicom's vertebra a job made 2 000 fill calls on 354 distinct loops). A
+  // fill's outcome is a function of its loop, the flags below, the soup (fixed within a job)
+  // and the running fill's triangles near it, so a repeat of a failure fails again. It is
+  // charged what the first attempt cost, so the budgets run out where they did without the
+  // look-up and the meshes are the same: only the time is saved.
+  std::vector<PointId> key = fillKey(loop);
+  if (auto it = failedFills_.find(key); it != failedFills_.end()) {
+    fillBudget_ -= std::min(fillBudget_, it->second.fills);
+    crossTests_ += it->second.tests;
+    return false;
+  }
+  const std::size_t fillsBefore = fillBudget_, testsBefore = crossTests_;
+  const bool filled = fillHoleOnce(loop, k, out, polylines, branched);
+  // A failure the budgets cut short is not the loop's own.
+  if (!filled && fillBudgetsLeft())
+    failedFills_.emplace(std::move(key),
+                         FailedFill{fillsBefore - fillBudget_, crossTests_ - testsBefore});
+  return filled;
+}
+
+std::vector<PointId> Sewer::fillKey(const std::vector<PointId>& loop) const {
+  // The loop from its least id (a rotation is the same hole), then the state that changes what
+  // a fill tries: strictness, the sides of a bridge under a bar, a ledge's rest, the polish, an
+  // outer saddle comparing bridges, the first level (the only one looking for ledges that fold).
+  std::vector<PointId> key(loop.size());
+  std::rotate_copy(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end(),
+                   key.begin());
+  key.push_back((strict_ ? 1u : 0u) | (underBar_ ? 2u : 0u) | (inOverhang_ ? 4u : 0u) |
+                (polishing_ ? 8u : 0u) | (comparingBridges_ ? 16u : 0u) |
+                (fillDepth_ == 0 ? 32u : 0u));
+  // Every triangle a fill tries has its corners on the loop, so lies in the loop's box: only the
+  // running fill's triangles whose boxes meet it can cross one or share its edges.
+  if (pending_) {
+    Eigen::AlignedBox3d reach;
+    for (PointId p : loop) reach.extend(positions_[p]);
+    std::vector<Triangle> near;
+    for (const Triangle& t : *pending_)
+      if (reach.intersects(boxOf(t))) near.push_back(t);
+    std::sort(near.begin(), near.end());
+    for (const Triangle& t : near) key.insert(key.end(), t.begin(), t.end());
+  }
+  return key;
+}
+
+bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                         std::vector<std::vector<PointId>>& polylines, bool& branched) {
   --fillBudget_;
   if (fillDepth_ == 0) soupCrossings_.clear();
   struct Depth {
