@@ -410,7 +410,9 @@ class Sewer {
   /// Drops the soup triangles flagged in @p drop, keeping the step log a replay of the soup.
   void dropTriangles(const std::vector<char>& drop);
   void rebuildSlabIndex();
-  void dropOpenFlatPieces();
+  /// Returns the boundary edges left on the soup (its other pieces keep theirs: pieces share no
+  /// edge).
+  std::size_t dropOpenFlatPieces();
   bool dropTJunctions();
   /// Joins the whole contours of slice pair (@p k, k + 1) to the holes or contours they face,
   /// or caps them.
@@ -1577,7 +1579,7 @@ void Sewer::dropTriangles(const std::vector<char>& drop) {
   rebuildSlabIndex();
 }
 
-void Sewer::dropOpenFlatPieces() {
+std::size_t Sewer::dropOpenFlatPieces() {
   // A piece of surface connected to the rest only through vertices, lying in one slice plane and
   // open along its border (a cap over a contour whose other side nothing could close, most
   // often a three- or four-point contour): it bounds no volume, and left in it makes the mesh
@@ -1587,14 +1589,23 @@ void Sewer::dropOpenFlatPieces() {
   const std::vector<std::size_t> piece = componentLabels(tris.size(), table);
   const std::size_t pieces = piece.empty() ? 0 : *std::max_element(piece.begin(), piece.end()) + 1;
   std::vector<char> open(pieces, 0), bent(pieces, 0);
+  std::vector<std::size_t> boundary(pieces, 0);
   for (std::size_t g = 0; g < table.edgeCount(); ++g)
-    if (table.edge(g).size() == 1) open[piece[table.edge(g)[0].triangle]] = 1;
+    if (table.edge(g).size() == 1) {
+      open[piece[table.edge(g)[0].triangle]] = 1;
+      ++boundary[piece[table.edge(g)[0].triangle]];
+    }
   for (std::size_t t = 0; t < tris.size(); ++t)
     if (const auto [lo, hi] = sliceRange(cloud_, tris[t]); hi > lo) bent[piece[t]] = 1;
   std::vector<char> drop(tris.size(), 0);
   for (std::size_t t = 0; t < tris.size(); ++t) drop[t] = open[piece[t]] && !bent[piece[t]];
-  for (std::size_t c = 0; c < pieces; ++c) result_.counts.flatPiecesDropped += open[c] && !bent[c];
+  std::size_t left = 0;
+  for (std::size_t c = 0; c < pieces; ++c) {
+    result_.counts.flatPiecesDropped += open[c] && !bent[c];
+    if (!open[c] || bent[c]) left += boundary[c];
+  }
   if (std::find(drop.begin(), drop.end(), 1) != drop.end()) dropTriangles(drop);
+  return left;
 }
 
 /// Takes out the flat triangles with an edge passing through a point of an open loop of their
@@ -2112,7 +2123,8 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
     }
   }
 
-  dropOpenFlatPieces();  // on the soup kept (the last or the least defective)
+  // On the soup kept (the last or the least defective).
+  std::size_t boundaryEdges = dropOpenFlatPieces();
 
   // The soup kept may be an earlier round's, with loops that round's fallback could not close
   // then (their half-edges were taken by triangles since dropped). Once more on it, with the
@@ -2120,7 +2132,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
   // A loop of three collinear contour points cannot be closed: a flat triangle beside it has
   // an edge through its middle point (a T-junction). That triangle goes, and the larger loop it
   // leaves is closed instead.
-  if (options_.fallback && countBoundaryEdges(result_.soup.triangles) > 0) {
+  if (options_.fallback && boundaryEdges > 0) {
     guard_ = HalfEdgeGuard{};
     if (guard_.tryAdd(result_.soup.triangles)) {
       rebuildSlabIndex();
@@ -2138,13 +2150,12 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
           firstStep < result_.steps.size() ? result_.steps[firstStep].begin : result_.soup.size();
       result_.counts.unrepaired +=
           selfIntersectingPairs(positions_, result_.soup.triangles, from).size();
+      boundaryEdges = countBoundaryEdges(result_.soup.triangles);
     }
   }
 
   // Last, on the closed soup free of crossings (the guard and the slab index are in step with it).
-  if (result_.counts.unrepaired == 0 && countBoundaryEdges(result_.soup.triangles) == 0 &&
-      !work_.spent())
-    polishStrayFans();
+  if (result_.counts.unrepaired == 0 && boundaryEdges == 0 && !work_.spent()) polishStrayFans();
 
   if (isMirrored(cloud_.frame))
     for (Triangle& t : result_.soup.triangles) t = flipped(t);
