@@ -47,6 +47,7 @@ json sewingJson(const SewingResult& s) {
           {"dropped_flat_pieces", s.counts.flatPiecesDropped},
           {"polished_fans", s.counts.polishedFans},
           {"strategy", s.counts.strategy},
+          {"seam_fallback", s.counts.seamFallback},
           {"strategies_run", s.counts.strategiesRun},
           {"crossing_tests", s.counts.crossingTests},
           {"work_limit_reached", s.counts.workLimitReached}};

@@ -343,6 +343,8 @@ class Sewer {
         work_(work) {}
 
   SewingResult run(const std::vector<LeafPatches>& patchesPerLeaf);
+  /// Whether the fallback met a loop the seam fallback would try (SewingStrategy::seamFallback).
+  bool seamFallbackMet() const { return seamFallbackMet_; }
 
  private:
   void collectPatches(const std::vector<LeafPatches>& patchesPerLeaf);
@@ -484,9 +486,10 @@ class Sewer {
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
   SewingStrategy strategy_;
-  SewingWork& work_;              ///< shared by the strategies' runs: crosses() counts into it
-  bool inOverhang_ = false;       ///< fillOverhang is running (no nested ledges)
-  bool polishing_ = false;        ///< polishStrayFans is re-filling (stray fans get ledges)
+  SewingWork& work_;         ///< shared by the strategies' runs: crosses() counts into it
+  bool inOverhang_ = false;  ///< fillOverhang is running (no nested ledges)
+  bool polishing_ = false;   ///< polishStrayFans is re-filling (stray fans get ledges)
+  bool seamFallbackMet_ = false;
   bool underBar_ = false;         ///< filling the two sides of a saddle's bridge under a bar
   int fillDepth_ = 0;             ///< fillHole calls on the stack
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
@@ -1478,6 +1481,30 @@ void Sewer::runFallback() {
       }
     }
   }
+  // With the seam fallback (SewingStrategy), a loop over two neighbouring slices that is no
+  // terrain is tried with the seam rules first (fillHole: strips of least area that cross
+  // nothing, saddles bridged in the cleft), as a job
+  // of the hierarchy would have been: the hierarchy leaves such a loop where a job's fill was
+  // refused, or where no job's hole traced it, and the fills made since may let it close. Its
+  // step is then a seam (or a branch), which the stray-fan polish may re-fill like any other.
+  // The least-area triangulation below crosses what it meets, and the repair rounds must undo
+  // it (on abdomen-ct label 1 they could not in the first two strategies).
+  auto seamFill = [&](const std::vector<PointId>& loop, int k) {
+    std::vector<Triangle> tris;
+    std::vector<std::vector<PointId>> polylines;
+    bool branched = false;
+    strict_ = true;
+    pending_ = &tris;
+    resetFillBudgets();
+    const bool filled = fillHole(loop, k, tris, polylines, branched);
+    pending_ = nullptr;
+    if (!filled) return false;
+    ++result_.counts.fallbackLoops;
+    stepLoops_[result_.steps.size()] = loop;
+    addStep(branched ? SewKind::Branch : SewKind::Seam, kRootNode, {-1, -1}, k, tris,
+            std::move(polylines), 0.0);
+    return true;
+  };
   std::vector<char> terrainAdded(loops.size(), 0);
   for (std::size_t i = 0; i < loops.size(); ++i) {
     if (keyholed[i].empty()) continue;
@@ -1496,6 +1523,10 @@ void Sewer::runFallback() {
     if (planar) {
       tiles = earClip(cloud_, loop);
       added = tiles && guard_.tryAdd(*tiles);
+    }
+    if (!added && shapes[i].hi == shapes[i].lo + 1) {
+      seamFallbackMet_ = true;
+      if (strategy_.seamFallback && seamFill(loop, shapes[i].lo)) continue;
     }
     if (!added && loop.size() <= options_.maxFallbackLoopVertices) {
       tiles = minAreaTriangulation(cloud_, loop, edgeExists);
@@ -2186,11 +2217,20 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
             options.workPerPoint * static_cast<double>(std::max<std::size_t>(cloud.size(), 1000)),
             static_cast<double>(std::numeric_limits<std::size_t>::max() / 2))));
   // The first strategy always runs (a limit spent before it would leave no soup at all).
-  for (int s = 0; s < kSewingStrategyCount && (s == 0 || !work.spent()); ++s) {
+  bool seamFallbackMet = false;
+  for (int run = 0; run < 2 * kSewingStrategyCount && (run == 0 || !work.spent()); ++run) {
+    const int s = run / 2;
+    SewingStrategy strategy = sewingStrategy(s);
+    strategy.seamFallback = run % 2 == 1;
+    // The seam fallback's run repeats the one before it exactly when its fallback met no loop
+    // the seam fallback tries.
+    if (strategy.seamFallback && !seamFallbackMet) continue;
     ++runs;
-    Sewer sewer(cloud, tree, options, sewingStrategy(s), work);
+    Sewer sewer(cloud, tree, options, strategy, work);
     SewingResult result = sewer.run(patchesPerLeaf);
+    seamFallbackMet = sewer.seamFallbackMet();
     result.counts.strategy = s;
+    result.counts.seamFallback = strategy.seamFallback;
     const std::span<const Triangle> tris = result.soup.triangles;
     // In order: open or non-manifold (no solid at all), crossing pairs, then extra components
     // (a piece is one connected solid, so several closed surfaces split it somewhere).

@@ -58,10 +58,18 @@ struct SewingStrategy {
   /// end fan across a thin bar, or over a notch) is set aside before sewing, with its strip
   /// neighbours, and the seams re-tile the hole.
   bool strayPatches = true;
+  /// The fallback closes a loop the hierarchy left open over two neighbouring slices with the
+  /// seam rules (a strict fill, its step a seam the stray-fan polish may re-fill) before the
+  /// least-area triangulation, which crosses what it meets.
+  bool seamFallback = false;
 };
 inline constexpr int kSewingStrategyCount = 4;
 /// 0: region tests, ledges and stray patch triangles set aside; 1: region tests and ledges;
-/// 2: region tests only; 3: the closest-bridge rules alone.
+/// 2: region tests only; 3: the closest-bridge rules alone. sewFragment runs each without the
+/// seam fallback, then, when that is not valid and its fallback met a loop the seam fallback
+/// tries, with it. Not always with it: the long-bone phantom's shaft is valid with the plain
+/// fallback and keeps 10 crossing pairs or pinched vertices with it; on a piece no plain
+/// strategy closes, it lets the repair converge (abdomen-ct label 1, strategy 1).
 constexpr SewingStrategy sewingStrategy(int index) {
   return index == 0   ? SewingStrategy{true, true, true}
          : index == 1 ? SewingStrategy{true, true, false}

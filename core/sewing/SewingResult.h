@@ -78,6 +78,7 @@ struct SewingCounts {
   bool workLimitReached = false;
   std::size_t crossingTests = 0;  ///< exact crossing tests the piece's sewing made, all runs
   int strategy = 0;               ///< the SewingStrategy kept (sewingStrategy index)
+  bool seamFallback = false;      ///< ... with SewingStrategy::seamFallback
   int strategiesRun = 0;          ///< strategies sewFragment ran (it stops at the first valid)
 
   std::size_t triangles(SewKind k) const { return trianglesByKind[static_cast<std::size_t>(k)]; }

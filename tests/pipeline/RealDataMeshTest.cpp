@@ -180,13 +180,17 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     EXPECT_TRUE(r.outward);
     EXPECT_EQ(r.selfIntersections, 0u);
     EXPECT_EQ(r.components, 1u);
+    // Clean by the sewing's own test, not only the least defective of its strategies: label 1
+    // kept 2 crossing pairs or pinched vertices in every plain strategy until the seam fallback.
+    EXPECT_EQ(m.sewing().counts.unrepaired, 0u);
     closed += r.closed;
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
     single += r.components == 1;
   }
   // Measured (2026-12-20, fourteenth session): 17 large pieces, all closed, manifold, free of
   // crossings and of one component (label 3 kept an island until the plain-ring rule checked
-  // the other contours its contours face; label 5's joins through the overlap merge).
+  // the other contours its contours face; label 5's joins through the overlap merge). Fifteenth
+  // session: each sewn clean (label 1 with strategy 1 and the seam fallback).
   std::printf(
       "abdomen: %zu large pieces, %zu closed, %zu valid, %zu of one component; %zu flat "
       "pieces dropped\n",
