@@ -1017,10 +1017,13 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
   if (!fillBudgetsLeft() || loop.empty()) return false;
   // A saddle's search backtracks: a sub-hole met under one choice of bridges comes again under
   // another (on abdomen-dicom's vertebra a job made 2 000 fill calls on 354 distinct loops). A
-  // fill's outcome is a function of its loop, the flags below, the soup (fixed within a job)
-  // and the running fill's triangles near it, so a repeat of a failure fails again. It is
-  // charged what the first attempt cost, so the budgets run out where they did without the
-  // look-up and the meshes are the same: only the time is saved.
+  // fill's outcome is a function of its loop (from where it starts: ties between bridges and
+  // which side is tiled first go by loop position), the flags below, the soup (fixed within a
+  // job) and the running fill's triangles near it, so a repeat of a failure fails again. It is
+  // charged the fill calls the first attempt made, so the fill budget runs out where it did,
+  // and its crossing tests; a repeat could have made a few more or fewer (cached soup counts,
+  // early exits), so where a job's test budget binds the outcome may differ. On 001, 002 and
+  // abdomen-ct the meshes are the same: only the time is saved.
   std::vector<PointId> key = fillKey(loop);
   if (auto it = failedFills_.find(key); it != failedFills_.end()) {
     fillBudget_ -= std::min(fillBudget_, it->second.fills);
@@ -1037,12 +1040,10 @@ bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triang
 }
 
 std::vector<PointId> Sewer::fillKey(const std::vector<PointId>& loop) const {
-  // The loop from its least id (a rotation is the same hole), then the state that changes what
-  // a fill tries: strictness, the sides of a bridge under a bar, a ledge's rest, the polish, an
-  // outer saddle comparing bridges, the first level (the only one looking for ledges that fold).
-  std::vector<PointId> key(loop.size());
-  std::rotate_copy(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end(),
-                   key.begin());
+  // The loop as given, then the state that changes what a fill tries: strictness, the sides of
+  // a bridge under a bar, a ledge's rest, the polish, an outer saddle comparing bridges, the
+  // first level (the only one looking for ledges that fold).
+  std::vector<PointId> key(loop);
   key.push_back((strict_ ? 1u : 0u) | (underBar_ ? 2u : 0u) | (inOverhang_ ? 4u : 0u) |
                 (polishing_ ? 8u : 0u) | (comparingBridges_ ? 16u : 0u) |
                 (fillDepth_ == 0 ? 32u : 0u));

@@ -79,7 +79,8 @@ struct SewingCounts {
   std::size_t crossingTests = 0;  ///< exact crossing tests the piece's sewing made, all runs
   int strategy = 0;               ///< the SewingStrategy kept (sewingStrategy index)
   bool seamFallback = false;      ///< ... with SewingStrategy::seamFallback
-  int strategiesRun = 0;          ///< strategies sewFragment ran (it stops at the first valid)
+  int strategiesRun = 0;  ///< sewing runs sewFragment made, a strategy's seam-fallback run apart
+                          ///< (it stops at the first valid)
 
   std::size_t triangles(SewKind k) const { return trianglesByKind[static_cast<std::size_t>(k)]; }
   std::size_t steps(SewKind k) const { return stepsByKind[static_cast<std::size_t>(k)]; }
