@@ -389,6 +389,10 @@ class Sewer {
   void runJob(const Job& job);
   bool fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                 std::vector<std::vector<PointId>>& polylines, bool& branched);
+  /// A job's fill (a seam, a ring, a stray fan's re-fill, a loop of the seam fallback): fillHole
+  /// on @p loop with the whole of both budgets, @p tris the running fill (pending_).
+  bool fillJob(const std::vector<PointId>& loop, int k, std::vector<Triangle>& tris,
+               std::vector<std::vector<PointId>>& polylines, bool& branched);
   /// fillHole's work, past the look-up of the sub-holes that failed before (failedFills_).
   bool fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                     std::vector<std::vector<PointId>>& polylines, bool& branched);
@@ -486,10 +490,10 @@ class Sewer {
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
   SewingStrategy strategy_;
-  SewingWork& work_;         ///< shared by the strategies' runs: crosses() counts into it
-  bool inOverhang_ = false;  ///< fillOverhang is running (no nested ledges)
-  bool polishing_ = false;   ///< polishStrayFans is re-filling (stray fans get ledges)
-  bool seamFallbackMet_ = false;
+  SewingWork& work_;              ///< shared by the strategies' runs: crosses() counts into it
+  bool inOverhang_ = false;       ///< fillOverhang is running (no nested ledges)
+  bool polishing_ = false;        ///< polishStrayFans is re-filling (stray fans get ledges)
+  bool seamFallbackMet_ = false;  ///< runFallback met a loop the seam fallback tries
   bool underBar_ = false;         ///< filling the two sides of a saddle's bridge under a bar
   int fillDepth_ = 0;             ///< fillHole calls on the stack
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
@@ -1011,6 +1015,15 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
   return filled;
 }
 
+bool Sewer::fillJob(const std::vector<PointId>& loop, int k, std::vector<Triangle>& tris,
+                    std::vector<std::vector<PointId>>& polylines, bool& branched) {
+  pending_ = &tris;
+  resetFillBudgets();
+  const bool filled = fillHole(loop, k, tris, polylines, branched);
+  pending_ = nullptr;
+  return filled;
+}
+
 bool Sewer::fillHole(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                      std::vector<std::vector<PointId>>& polylines, bool& branched) {
   work_.stopIfCancelled();
@@ -1328,10 +1341,7 @@ void Sewer::polishStrayFans() {
     std::vector<Triangle> fill;
     std::vector<std::vector<PointId>> polylines;
     bool branched = false;
-    pending_ = &fill;
-    resetFillBudgets();
-    const bool filled = fillHole(*loop, k, fill, polylines, branched);
-    pending_ = nullptr;
+    const bool filled = fillJob(*loop, k, fill, polylines, branched);
     if (!filled || 2.0 * strayArea(fill, k) >= stray) {
       if (filled) guard_.remove(fill);
       guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
@@ -1371,18 +1381,14 @@ void Sewer::runJob(const Job& job) {
   if (job.kind == SewKind::Seam || job.kind == SewKind::Ring) {
     bool branched = false;
     strict_ = true;
-    pending_ = &tris;
-    resetFillBudgets();
-    bool filled = fillHole(job.loop, job.slice, tris, polylines, branched);
+    bool filled = fillJob(job.loop, job.slice, tris, polylines, branched);
     if (!filled) {
       // No crossing-free tiling: close the gap anyway (a hole is worse), and count it.
       strict_ = false;
-      resetFillBudgets();
       tris.clear();
       polylines.clear();
-      filled = fillHole(job.loop, job.slice, tris, polylines, branched);
+      filled = fillJob(job.loop, job.slice, tris, polylines, branched);
     }
-    pending_ = nullptr;
     if (!filled) {
       // Past the work limit no fill was tried: the loop is the fallback's, not a refusal.
       if (!work_.spent()) ++result_.counts.rejectedFills;
@@ -1495,11 +1501,7 @@ void Sewer::runFallback() {
     std::vector<std::vector<PointId>> polylines;
     bool branched = false;
     strict_ = true;
-    pending_ = &tris;
-    resetFillBudgets();
-    const bool filled = fillHole(loop, k, tris, polylines, branched);
-    pending_ = nullptr;
-    if (!filled) return false;
+    if (!fillJob(loop, k, tris, polylines, branched)) return false;
     ++result_.counts.fallbackLoops;
     stepLoops_[result_.steps.size()] = loop;
     addStep(branched ? SewKind::Branch : SewKind::Seam, kRootNode, {-1, -1}, k, tris,
