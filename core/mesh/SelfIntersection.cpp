@@ -9,16 +9,20 @@
 #include <tbb/parallel_sort.h>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 
 namespace fm {
+std::atomic<long> gDescend{0}, gTest{0};
 namespace {
 
 struct Box {
   Vec3 lo, hi;
+  // Along z first: on a CT surface most boxes that meet in x and y lie in other slabs.
   bool overlaps(const Box& o) const {
-    return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all();
+    return lo.z() <= o.hi.z() && o.lo.z() <= hi.z() && lo.x() <= o.hi.x() && o.lo.x() <= hi.x() &&
+           lo.y() <= o.hi.y() && o.lo.y() <= hi.y();
   }
 };
 
@@ -195,7 +199,9 @@ class BoxTree {
     }
     if (!na.box.overlaps(nb.box)) return;
     if (na.count > 0 && nb.count > 0) {
+      // Only the items of a that meet b's box can meet one of b's items.
       for (std::uint32_t i = na.first; i < na.first + na.count; ++i) {
+        if (!itemBoxes_[i].overlaps(nb.box)) continue;
         for (std::uint32_t j = nb.first; j < nb.first + nb.count; ++j) test(i, j, visit);
       }
       return;
@@ -215,9 +221,9 @@ class BoxTree {
 
   template <typename Visit>
   void test(std::uint32_t k, std::uint32_t m, const Visit& visit) const {  // positions in items_
+    if (!itemBoxes_[k].overlaps(itemBoxes_[m])) return;
     const std::uint32_t i = items_[k], j = items_[m];
-    if (std::max(i, j) < firstNew_) return;
-    if (itemBoxes_[k].overlaps(itemBoxes_[m])) visit(std::min(i, j), std::max(i, j));
+    if (std::max(i, j) >= firstNew_) visit(std::min(i, j), std::max(i, j));
   }
 
   std::vector<std::uint32_t> items_;
@@ -226,10 +232,50 @@ class BoxTree {
   std::uint32_t firstNew_ = 0;
 };
 
-bool sameCorners(Triangle a, Triangle b) {
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  return a == b;
+// Whether non-degenerate @p a and @p b (three distinct corners each) have the same corners: each
+// of a's is one of b's. No sort: this runs on every candidate pair.
+bool sameCorners(const Triangle& a, const Triangle& b) {
+  for (PointId v : a)
+    if (v != b[0] && v != b[1] && v != b[2]) return false;
+  return true;
+}
+
+// Whether triangles @p t and @p u, whose boxes @p bt and @p bu meet, are known not to intersect
+// because they touch across a plane z = c from either side and their corners on it cannot meet
+// beyond the ones they share. This is the first test of trianglesIntersect(), which decides
+// such pairs in that plane alone (z first, as here); it is repeated here before the call
+// because on a CT surface it settles most candidates: a slab's triangles against those of the
+// slabs above and below, which meet it at a shared corner or not at all. False: ask
+// trianglesIntersect().
+bool apartOnTheirPlane(std::span<const Vec3> positions, const Triangle& t, const Box& bt,
+                       const Triangle& u, const Box& bu) {
+  if (bt.hi.z() != bu.lo.z() && bu.hi.z() != bt.lo.z()) return false;
+  const double c = bt.hi.z() == bu.lo.z() ? bt.hi.z() : bt.lo.z();
+  // The corners on the plane, and the box of each part in it.
+  std::array<PointId, 3> onT, onU;
+  int nt = 0, nu = 0;
+  Eigen::Vector2d tLo = Eigen::Vector2d::Constant(HUGE_VAL), tHi = -tLo, uLo = tLo, uHi = -tLo;
+  for (int i = 0; i < 3; ++i) {
+    if (const Vec3& p = positions[t[i]]; p.z() == c) {
+      onT[nt++] = t[i];
+      tLo = tLo.cwiseMin(p.head<2>());
+      tHi = tHi.cwiseMax(p.head<2>());
+    }
+    if (const Vec3& p = positions[u[i]]; p.z() == c) {
+      onU[nu++] = u[i];
+      uLo = uLo.cwiseMin(p.head<2>());
+      uHi = uHi.cwiseMax(p.head<2>());
+    }
+  }
+  if (nt == 3 && nu == 3) return false;  // both in the plane: a 3D question
+  if ((tHi.array() < uLo.array()).any() || (uHi.array() < tLo.array()).any()) return true;
+  // The smaller part a face of the other (a shared corner or edge): they meet only there.
+  const std::array<PointId, 3>& small = nt <= nu ? onT : onU;
+  const std::array<PointId, 3>& large = nt <= nu ? onU : onT;
+  const int ns = std::min(nt, nu), nl = std::max(nt, nu);
+  for (int i = 0; i < ns; ++i)
+    if (std::find(large.begin(), large.begin() + nl, small[i]) == large.begin() + nl) return false;
+  return true;
 }
 
 }  // namespace
@@ -259,8 +305,9 @@ std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
     if (!degenerate[i]) live.push_back(static_cast<std::uint32_t>(i));
   // The pairs found, per thread (they are few: the exact test discards nearly every candidate).
   tbb::enumerable_thread_specific<std::vector<std::pair<std::size_t, std::size_t>>> found;
-  const auto visit = [&positions, &triangles, &found](std::uint32_t i, std::uint32_t j) {
+  const auto visit = [&positions, &triangles, &boxes, &found](std::uint32_t i, std::uint32_t j) {
     if (sameCorners(triangles[i], triangles[j])) return;
+    if (apartOnTheirPlane(positions, triangles[i], boxes[i], triangles[j], boxes[j])) return;
     if (trianglesIntersect(positions, triangles[i], triangles[j])) found.local().emplace_back(i, j);
   };
   // A few new triangles on a large surface (the sewing's repair rounds): a tree over the new

@@ -174,14 +174,12 @@ bool planePartsIntersect(const Plane2& pl, const PlanePart& s, const PlanePart& 
 // this 2D test spares their 3D predicates, which are often exactly zero on lattice points.
 // Returns -1 when no axis separates them so (or both lie in the plane).
 int touchingAcrossAPlane(std::span<const Vec3> positions, const Triangle& t, const Triangle& u) {
+  const Vec3 &t0 = positions[t[0]], &t1 = positions[t[1]], &t2 = positions[t[2]];
+  const Vec3 &u0 = positions[u[0]], &u1 = positions[u[1]], &u2 = positions[u[2]];
+  const Vec3 tMin = t0.cwiseMin(t1).cwiseMin(t2), tMax = t0.cwiseMax(t1).cwiseMax(t2);
+  const Vec3 uMin = u0.cwiseMin(u1).cwiseMin(u2), uMax = u0.cwiseMax(u1).cwiseMax(u2);
   for (int axis = 2; axis >= 0; --axis) {
-    double tlo = HUGE_VAL, thi = -HUGE_VAL, ulo = HUGE_VAL, uhi = -HUGE_VAL;
-    for (int i = 0; i < 3; ++i) {
-      tlo = std::min(tlo, positions[t[i]][axis]);
-      thi = std::max(thi, positions[t[i]][axis]);
-      ulo = std::min(ulo, positions[u[i]][axis]);
-      uhi = std::max(uhi, positions[u[i]][axis]);
-    }
+    const double tlo = tMin[axis], thi = tMax[axis], ulo = uMin[axis], uhi = uMax[axis];
     if (thi < ulo || uhi < tlo) return 0;
     if (thi != ulo && uhi != tlo) continue;
     const double c = thi == ulo ? thi : tlo;

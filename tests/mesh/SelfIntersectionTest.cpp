@@ -296,6 +296,53 @@ TEST(SelfIntersection, CappedCylinderHasNone) {
 // in plane, 1.25 mm between slices) meet only on slice k, where trianglesIntersect() decides in
 // 2D. Random lattice triangles in a small box, many sharing corners, must get the 3D test's
 // answer in both argument orders.
+// A stack of slices as a CT surface has them: slab triangles between neighbouring slices and
+// flat ones on a slice. Most candidate pairs touch across a slice plane, which the search settles
+// before the exact test where their corners on the plane cannot meet; the pairs are those of a
+// scan of every pair all the same.
+TEST(SelfIntersection, SlabSoupFindsEveryPairOfAScan) {
+  constexpr int kSide = 5, kSlices = 4;
+  std::vector<Vec3> p;
+  for (int k = 0; k < kSlices; ++k)
+    for (int j = 0; j < kSide; ++j)
+      for (int i = 0; i < kSide; ++i) p.emplace_back(0.8633 * i, 0.8633 * j, 1.25 * k);
+  std::mt19937 rng(5);
+  auto at = [&](int slice) {
+    return static_cast<PointId>(kSide * kSide * slice + static_cast<int>(rng() % (kSide * kSide)));
+  };
+  std::vector<Triangle> tris;
+  while (tris.size() < 3000) {
+    const int k = static_cast<int>(rng() % (kSlices - 1));
+    Triangle t;
+    if (rng() % 6 == 0) {  // flat, on slice k or k + 1
+      const int on = k + static_cast<int>(rng() % 2);
+      t = {at(on), at(on), at(on)};
+    } else {
+      const int up = static_cast<int>(rng() % 2);  // one or two corners on the upper slice
+      t = {at(k), at(k + 1), up ? at(k + 1) : at(k)};
+    }
+    if (!isDegenerate(p, t)) tris.push_back(t);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> brute;
+  std::size_t acrossAPlane = 0;
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    for (std::size_t j = i + 1; j < tris.size(); ++j) {
+      std::array<PointId, 3> sa = tris[i], sb = tris[j];
+      std::sort(sa.begin(), sa.end());
+      std::sort(sb.begin(), sb.end());
+      if (sa == sb || !trianglesIntersect(p, tris[i], tris[j])) continue;
+      brute.emplace_back(i, j);
+      auto zRange = [&](const Triangle& t) {
+        return std::minmax({p[t[0]].z(), p[t[1]].z(), p[t[2]].z()});
+      };
+      const auto [ilo, ihi] = zRange(tris[i]);
+      const auto [jlo, jhi] = zRange(tris[j]);
+      acrossAPlane += ihi == jlo || jhi == ilo;
+    }
+  EXPECT_GT(acrossAPlane, 500u);
+  EXPECT_EQ(brute, selfIntersectingPairs(p, tris));
+}
+
 TEST(SelfIntersection, TouchingAcrossASlicePlaneMatchesThe3dTest) {
   std::vector<Vec3> points;
   for (int k = 0; k < 3; ++k) {
