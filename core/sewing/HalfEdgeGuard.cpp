@@ -26,8 +26,8 @@ void HalfEdgeGuard::unlink(PointId a, PointId b) {
 }
 
 bool HalfEdgeGuard::tryAdd(std::span<const Triangle> batch) {
-  std::vector<std::pair<PointId, PointId>> added;
-  added.reserve(batch.size() * 3);
+  std::vector<std::pair<PointId, PointId>>& added = added_;
+  added.clear();
   bool ok = true;
   for (const Triangle& t : batch) {
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0] || hasTriangle(sorted(t))) {

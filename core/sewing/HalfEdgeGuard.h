@@ -46,6 +46,9 @@ class HalfEdgeGuard {
   void unlink(PointId a, PointId b);
   static Triangle sorted(Triangle t);
   std::vector<Vertex> vertices_;
+  /// The half-edges tryAdd() has linked so far, to unlink on refusal: kept between calls, so a
+  /// batch of one triangle (every patch triangle) allocates nothing.
+  std::vector<std::pair<PointId, PointId>> added_;
 };
 
 }  // namespace fm

@@ -26,6 +26,7 @@
 #include <memory>
 #include <numeric>
 #include <optional>
+#include <ranges>
 #include <set>
 #include <span>
 #include <string>
@@ -368,6 +369,8 @@ class Sewer {
                                             std::optional<std::uint32_t> except = {}) const;
   /// Whether @p p (grid coordinates) lies inside the region of @p slice's contours.
   bool insideSlice(const Vec2& p, int slice) const;
+  /// Buckets every slice's contour edges by the grid rows they span, for insideSlice.
+  void indexSliceEdges();
   /// The projected area (grid units) of @p tris' wide slice-pair triangles that stand where no
   /// surface is: centroid inside both slices' regions (the bone's inside) or outside both
   /// (empty space). A strip between two contours lies where exactly one slice has bone.
@@ -452,6 +455,8 @@ class Sewer {
   bool crosses(const Triangle& t, const Triangle& u) const;
   /// The test of crosses(), not counted against a job's budget: safe from several threads.
   bool conflicts(const Triangle& t, const Triangle& u) const;
+  /// conflicts() with each triangle's isDegenerate() known.
+  bool conflicts(const Triangle& t, bool tDegenerate, const Triangle& u, bool uDegenerate) const;
   /// Fills of one job may recurse through nested saddles, each trying several bridges: past
   /// this many fillHole calls a job gives up (its hole is left for the fallback).
   std::size_t fillBudget_ = 0;
@@ -483,8 +488,20 @@ class Sewer {
   std::map<NodeId, std::vector<Job>> jobs_;
   std::vector<Job> caps_;
   std::map<int, std::vector<std::uint32_t>> contoursBySlice_;
+  /// A slice's contour edges (first point, second point) by grid row: those of row r, the ones
+  /// whose y extent meets [row0 + r, row0 + r + 1), are edges[start[r] .. start[r + 1]).
+  /// Coordinates beyond any scan (more rows than edges) make one row of all the edges.
+  struct SliceEdges {
+    double row0 = 0;
+    bool oneRow = false;
+    std::vector<std::uint32_t> start;
+    std::vector<std::pair<PointId, PointId>> edges;
+  };
+  std::unordered_map<int, SliceEdges> sliceEdges_;
   std::vector<Vec3> positions_;
-  std::unordered_map<int, std::vector<std::size_t>> slabIndex_;  ///< soup triangles per pair
+  /// The soup triangles of each slice pair with their boxes: a fill's scan for the ones near it
+  /// reads one array instead of each triangle's corners.
+  std::unordered_map<int, std::vector<BoxGrid::Item>> slabIndex_;
   /// The loop each seam or branch job filled, by its step's index (polishStrayFans re-fills it).
   std::unordered_map<std::size_t, std::vector<PointId>> stepLoops_;
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
@@ -523,9 +540,8 @@ class Sewer {
 std::vector<BoxGrid::Item> Sewer::nearInSlab(const Eigen::AlignedBox3d& reach, int k) const {
   std::vector<BoxGrid::Item> near;
   if (auto it = slabIndex_.find(k); it != slabIndex_.end())
-    for (std::size_t u : it->second)
-      if (const Eigen::AlignedBox3d b = boxOf(result_.soup.triangles[u]); b.intersects(reach))
-        near.emplace_back(b, u);
+    for (const BoxGrid::Item& item : it->second)
+      if (item.first.intersects(reach)) near.push_back(item);
   return near;
 }
 
@@ -569,22 +585,28 @@ bool Sewer::crosses(const Triangle& t, const Triangle& u) const {
 }
 
 bool Sewer::conflicts(const Triangle& t, const Triangle& u) const {
-  Triangle a = t, b = u;
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  if (a == b || isDegenerate(positions_, t)) return true;
-  if (isDegenerate(positions_, u)) return false;
+  return conflicts(t, isDegenerate(positions_, t), u, isDegenerate(positions_, u));
+}
+
+bool Sewer::conflicts(const Triangle& t, bool tDegenerate, const Triangle& u,
+                      bool uDegenerate) const {
+  if (tDegenerate) return true;
+  // t's three corners are distinct: u has the same corners when it has each of them.
+  if (std::ranges::all_of(t, [&](PointId v) { return std::ranges::find(u, v) != u.end(); }))
+    return true;
+  if (uDegenerate) return false;
   return trianglesIntersect(positions_, t, u);
 }
 
 void Sewer::registerTriangle(std::size_t index) {
   const Triangle& t = result_.soup.triangles[index];
   const auto [lo, hi] = sliceRange(cloud_, t);
+  const BoxGrid::Item item{boxOf(t), index};
   if (hi == lo) {  // a cap or a flat fallback triangle touches both pairs of its slice
-    slabIndex_[lo - 1].push_back(index);
-    slabIndex_[lo].push_back(index);
+    slabIndex_[lo - 1].push_back(item);
+    slabIndex_[lo].push_back(item);
   } else {
-    for (int k = lo; k < hi; ++k) slabIndex_[k].push_back(index);
+    for (int k = lo; k < hi; ++k) slabIndex_[k].push_back(item);
   }
 }
 
@@ -666,8 +688,11 @@ void Sewer::prunePatches() {
   for (std::size_t r = 0; r < all.size(); ++r)
     perSlab[static_cast<std::size_t>(slices[r].first - minSlice)].push_back(r);
   std::vector<Eigen::AlignedBox3d> boxes(all.size());
-  for (std::size_t r = 0; r < all.size(); ++r)
+  std::vector<char> degenerate(all.size());
+  for (std::size_t r = 0; r < all.size(); ++r) {
     for (PointId v : all[r]) boxes[r].extend(positions_[v]);
+    degenerate[r] = isDegenerate(positions_, all[r]);
+  }
   // The slice pairs in parallel: a triangle is in one slice pair's list only, so each sets its
   // own triangles' marks.
   tbb::parallel_for(std::size_t{0}, perSlab.size(), [&](std::size_t k) {
@@ -680,7 +705,7 @@ void Sewer::prunePatches() {
         const std::size_t ra = members[a], rb = members[b];
         if (boxes[rb].min().x() > boxes[ra].max().x()) break;
         if (!boxes[ra].intersects(boxes[rb])) continue;
-        if (conflicts(all[ra], all[rb])) bad[ra] = bad[rb] = 1;
+        if (conflicts(all[ra], degenerate[ra], all[rb], degenerate[rb])) bad[ra] = bad[rb] = 1;
       }
   });
 
@@ -886,16 +911,64 @@ bool Sewer::bridgeInCleft(PointId a, PointId b, int k) const {
 }
 
 bool Sewer::insideSlice(const Vec2& p, int slice) const {
+  // The crossing number over the edges of p's row only: an edge the ray from p crosses spans
+  // p.y (crossesRay), so it is bucketed in that row; the others cross nothing.
+  const auto it = sliceEdges_.find(slice);
+  if (it == sliceEdges_.end()) return false;
+  const SliceEdges& index = it->second;
+  const double row = index.oneRow ? 0.0 : std::floor(p.y()) - index.row0;
+  if (!(row >= 0 && row < static_cast<double>(index.start.size() - 1))) return false;
+  const auto r = static_cast<std::size_t>(row);
   bool in = false;
-  auto it = contoursBySlice_.find(slice);
-  if (it == contoursBySlice_.end()) return false;
-  for (std::uint32_t c : it->second) {
-    const PointId first = cloud_.contourStart[c], end = cloud_.contourStart[c + 1];
-    for (PointId v = first; v < end; ++v) {
-      if (crossesRay(cloud_[v].grid, cloud_[v + 1 < end ? v + 1 : first].grid, p)) in = !in;
-    }
-  }
+  for (std::uint32_t e = index.start[r]; e < index.start[r + 1]; ++e)
+    if (crossesRay(cloud_[index.edges[e].first].grid, cloud_[index.edges[e].second].grid, p))
+      in = !in;
   return in;
+}
+
+void Sewer::indexSliceEdges() {
+  for (const auto& [slice, contours] : contoursBySlice_) {
+    SliceEdges& index = sliceEdges_[slice];
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (std::uint32_t c : contours)
+      for (PointId v = cloud_.contourStart[c]; v < cloud_.contourStart[c + 1]; ++v) {
+        lo = std::min(lo, cloud_[v].grid.y());
+        hi = std::max(hi, cloud_[v].grid.y());
+      }
+    if (!(lo <= hi)) continue;
+    std::size_t edgeCount = 0;
+    for (std::uint32_t c : contours)
+      edgeCount += cloud_.contourStart[c + 1] - cloud_.contourStart[c];
+    index.row0 = std::floor(lo);
+    index.oneRow = !(std::floor(hi) - index.row0 < static_cast<double>(edgeCount));
+    const std::size_t rows =
+        index.oneRow ? 1 : static_cast<std::size_t>(std::floor(hi) - index.row0) + 1;
+    // Two passes over each contour's edges: count per row, then place.
+    std::vector<std::uint32_t> fill(rows + 1, 0);
+    auto forEachEdge = [&](const auto& use) {
+      for (std::uint32_t c : contours) {
+        const PointId first = cloud_.contourStart[c], end = cloud_.contourStart[c + 1];
+        for (PointId v = first; v < end; ++v) {
+          const PointId w = v + 1 < end ? v + 1 : first;
+          const double y0 = std::min(cloud_[v].grid.y(), cloud_[w].grid.y());
+          const double y1 = std::max(cloud_[v].grid.y(), cloud_[w].grid.y());
+          if (index.oneRow) {
+            use(0, v, w);
+            continue;
+          }
+          if (!(y0 >= lo && y1 <= hi)) continue;  // NaN: crosses no ray
+          for (auto r = static_cast<std::size_t>(std::floor(y0) - index.row0);
+               r <= static_cast<std::size_t>(std::floor(y1) - index.row0); ++r)
+            use(r, v, w);
+        }
+      }
+    };
+    forEachEdge([&](std::size_t r, PointId, PointId) { ++fill[r + 1]; });
+    for (std::size_t r = 0; r < rows; ++r) fill[r + 1] += fill[r];
+    index.start = fill;
+    index.edges.resize(fill.back());
+    forEachEdge([&](std::size_t r, PointId v, PointId w) { index.edges[fill[r]++] = {v, w}; });
+  }
 }
 
 bool Sewer::strays(const Triangle& t, int k) const {
@@ -1332,11 +1405,12 @@ void Sewer::polishStrayFans() {
     // Out of the guard and of every slice pair's index they are in (a ledge cap of the step
     // is in a neighbouring pair too) while the re-fill is tried.
     guard_.remove(old);
-    std::map<int, std::vector<std::size_t>> indexBefore;
+    std::map<int, std::vector<BoxGrid::Item>> indexBefore;
     for (const int pair : {k - 1, k, k + 1})
       if (auto it = slabIndex_.find(pair); it != slabIndex_.end()) {
         indexBefore[pair] = it->second;
-        std::erase_if(it->second, [&](std::size_t u) { return u >= begin && u < end; });
+        std::erase_if(it->second,
+                      [&](const BoxGrid::Item& u) { return u.second >= begin && u.second < end; });
       }
     std::vector<Triangle> fill;
     std::vector<std::vector<PointId>> polylines;
@@ -1992,7 +2066,7 @@ bool Sewer::repairRound(int round) {
   for (int k : slabs) {
     std::vector<Triangle> slab;
     if (auto it = slabIndex_.find(k); it != slabIndex_.end())
-      for (std::size_t u : it->second) {
+      for (const std::size_t u : it->second | std::views::values) {
         const auto [lo, hi] = sliceRange(cloud_, result_.soup.triangles[u]);
         if (lo == k && hi == k + 1) slab.push_back(result_.soup.triangles[u]);
       }
@@ -2062,6 +2136,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
   for (std::uint32_t c = 0; c < cloud_.contourCount(); ++c)
     if (cloud_.contourStart[c + 1] > cloud_.contourStart[c])
       contoursBySlice[cloud_[cloud_.contourStart[c]].slice].push_back(c);
+  indexSliceEdges();
   collectPatches(patchesPerLeaf);
 
   // Every slice pair that has contours on either side, including the pair below the first slice
