@@ -9,12 +9,10 @@
 #include <tbb/parallel_sort.h>
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 
 namespace fm {
-std::atomic<long> gDescend{0}, gTest{0};
 namespace {
 
 struct Box {
@@ -246,7 +244,8 @@ bool sameCorners(const Triangle& a, const Triangle& b) {
 // such pairs in that plane alone (z first, as here); it is repeated here before the call
 // because on a CT surface it settles most candidates: a slab's triangles against those of the
 // slabs above and below, which meet it at a shared corner or not at all. False: ask
-// trianglesIntersect().
+// trianglesIntersect(). Precondition: every corner is finite (a NaN or an infinity gets the exact
+// test's answer, whatever it is).
 bool apartOnTheirPlane(std::span<const Vec3> positions, const Triangle& t, const Box& bt,
                        const Triangle& u, const Box& bu) {
   if (bt.hi.z() != bu.lo.z() && bu.hi.z() != bt.lo.z()) return false;
@@ -287,9 +286,10 @@ bool isDegenerate(std::span<const Vec3> positions, const Triangle& t) {
 
 std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
     std::span<const Vec3> positions, std::span<const Triangle> triangles, std::size_t firstNew) {
-  // Each triangle's box and whether it has an area (an exact test), in parallel.
+  // Each triangle's box, whether it has an area (an exact test) and whether its corners are
+  // finite, in parallel.
   std::vector<Box> boxes(triangles.size(), Box{Vec3::Zero(), Vec3::Zero()});
-  std::vector<char> degenerate(triangles.size());
+  std::vector<char> degenerate(triangles.size()), finite(triangles.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size()), [&](const auto& range) {
     for (std::size_t i = range.begin(); i < range.end(); ++i) {
       degenerate[i] = isDegenerate(positions, triangles[i]);
@@ -297,6 +297,7 @@ std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
       const Vec3 &a = positions[triangles[i][0]], &b = positions[triangles[i][1]],
                  &c = positions[triangles[i][2]];
       boxes[i] = {a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
+      finite[i] = a.allFinite() && b.allFinite() && c.allFinite();
     }
   });
   std::vector<std::uint32_t> live;
@@ -305,9 +306,12 @@ std::vector<std::pair<std::size_t, std::size_t>> selfIntersectingPairs(
     if (!degenerate[i]) live.push_back(static_cast<std::uint32_t>(i));
   // The pairs found, per thread (they are few: the exact test discards nearly every candidate).
   tbb::enumerable_thread_specific<std::vector<std::pair<std::size_t, std::size_t>>> found;
-  const auto visit = [&positions, &triangles, &boxes, &found](std::uint32_t i, std::uint32_t j) {
+  const auto visit = [&positions, &triangles, &boxes, &finite, &found](std::uint32_t i,
+                                                                       std::uint32_t j) {
     if (sameCorners(triangles[i], triangles[j])) return;
-    if (apartOnTheirPlane(positions, triangles[i], boxes[i], triangles[j], boxes[j])) return;
+    if (finite[i] && finite[j] &&
+        apartOnTheirPlane(positions, triangles[i], boxes[i], triangles[j], boxes[j]))
+      return;
     if (trianglesIntersect(positions, triangles[i], triangles[j])) found.local().emplace_back(i, j);
   };
   // A few new triangles on a large surface (the sewing's repair rounds): a tree over the new

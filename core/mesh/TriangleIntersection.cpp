@@ -176,8 +176,12 @@ bool planePartsIntersect(const Plane2& pl, const PlanePart& s, const PlanePart& 
 int touchingAcrossAPlane(std::span<const Vec3> positions, const Triangle& t, const Triangle& u) {
   const Vec3 &t0 = positions[t[0]], &t1 = positions[t[1]], &t2 = positions[t[2]];
   const Vec3 &u0 = positions[u[0]], &u1 = positions[u[1]], &u2 = positions[u[2]];
-  const Vec3 tMin = t0.cwiseMin(t1).cwiseMin(t2), tMax = t0.cwiseMax(t1).cwiseMax(t2);
-  const Vec3 uMin = u0.cwiseMin(u1).cwiseMin(u2), uMax = u0.cwiseMax(u1).cwiseMax(u2);
+  // From the infinities, as std::min and std::max over the corners: a NaN corner is passed over.
+  const Vec3 lo = Vec3::Constant(HUGE_VAL), hi = Vec3::Constant(-HUGE_VAL);
+  const Vec3 tMin = lo.cwiseMin(t0).cwiseMin(t1).cwiseMin(t2);
+  const Vec3 tMax = hi.cwiseMax(t0).cwiseMax(t1).cwiseMax(t2);
+  const Vec3 uMin = lo.cwiseMin(u0).cwiseMin(u1).cwiseMin(u2);
+  const Vec3 uMax = hi.cwiseMax(u0).cwiseMax(u1).cwiseMax(u2);
   for (int axis = 2; axis >= 0; --axis) {
     const double tlo = tMin[axis], thi = tMax[axis], ulo = uMin[axis], uhi = uMax[axis];
     if (thi < ulo || uhi < tlo) return 0;

@@ -53,6 +53,7 @@ bool HalfEdgeGuard::tryAdd(std::span<const Triangle> batch) {
     const Triangle s = sorted(t);
     at(s[0]).triangles.emplace_back(s[1], s[2]);
   }
+  added.clear();  // its capacity stays; a copy of the guard copies no stale entries
   return true;
 }
 

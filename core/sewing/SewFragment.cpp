@@ -419,6 +419,9 @@ class Sewer {
   /// Drops the soup triangles flagged in @p drop, keeping the step log a replay of the soup.
   void dropTriangles(const std::vector<char>& drop);
   void rebuildSlabIndex();
+  /// Takes the repair's least defective soup (best_) back, with the guard and the slab index
+  /// rebuilt for it: they were the later soup's.
+  void restoreBest();
   /// Returns the boundary edges left on the soup (its other pieces keep theirs: pieces share no
   /// edge).
   std::size_t dropOpenFlatPieces();
@@ -516,6 +519,8 @@ class Sewer {
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
   std::optional<SewingResult> best_;  ///< the repair's least defective soup (counts.unrepaired)
+  /// Whether guard_ holds the whole soup (false after restoreBest() met a soup it refused).
+  bool guardInStep_ = true;
   /// best_'s crossings and pinched vertices, then its islands left to merge.
   std::pair<std::size_t, std::size_t> bestRank_{};
   /// Soup triangles before this index are free of crossings among themselves (the repair's
@@ -928,14 +933,14 @@ bool Sewer::insideSlice(const Vec2& p, int slice) const {
 
 void Sewer::indexSliceEdges() {
   for (const auto& [slice, contours] : contoursBySlice_) {
-    SliceEdges& index = sliceEdges_[slice];
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (std::uint32_t c : contours)
       for (PointId v = cloud_.contourStart[c]; v < cloud_.contourStart[c + 1]; ++v) {
         lo = std::min(lo, cloud_[v].grid.y());
         hi = std::max(hi, cloud_[v].grid.y());
       }
-    if (!(lo <= hi)) continue;
+    if (!(lo <= hi)) continue;  // no finite point: inside nothing, as a scan of its edges says
+    SliceEdges& index = sliceEdges_[slice];
     std::size_t edgeCount = 0;
     for (std::uint32_t c : contours)
       edgeCount += cloud_.contourStart[c + 1] - cloud_.contourStart[c];
@@ -1749,6 +1754,13 @@ bool Sewer::dropTJunctions() {
   return any;
 }
 
+void Sewer::restoreBest() {
+  result_ = std::move(*best_);
+  guard_ = HalfEdgeGuard{};
+  guardInStep_ = guard_.tryAdd(result_.soup.triangles);
+  rebuildSlabIndex();
+}
+
 void Sewer::rebuildSlabIndex() {
   slabIndex_.clear();
   for (std::size_t t = 0; t < result_.soup.size(); ++t) registerTriangle(t);
@@ -2224,11 +2236,11 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
       auto rank = [](const SewingResult& r) {
         return std::pair{countBoundaryEdges(r.soup.triangles), r.counts.unrepaired};
       };
-      if (best_ && rank(*best_) < rank(result_)) result_ = std::move(*best_);
+      if (best_ && rank(*best_) < rank(result_)) restoreBest();
     } else if (result_.counts.unrepaired == 0) {
       clean = true;
     } else if (best_ && best_->counts.unrepaired < result_.counts.unrepaired) {
-      result_ = std::move(*best_);
+      restoreBest();
     }
   }
 
@@ -2249,7 +2261,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
       runFallback();
       if (dropTJunctions()) {
         guard_ = HalfEdgeGuard{};
-        guard_.tryAdd(result_.soup.triangles);
+        guardInStep_ = guard_.tryAdd(result_.soup.triangles);
         rebuildSlabIndex();
         runFallback();
       }
@@ -2264,7 +2276,8 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
   }
 
   // Last, on the closed soup free of crossings (the guard and the slab index are in step with it).
-  if (result_.counts.unrepaired == 0 && boundaryEdges == 0 && !work_.spent()) polishStrayFans();
+  if (result_.counts.unrepaired == 0 && boundaryEdges == 0 && guardInStep_ && !work_.spent())
+    polishStrayFans();
 
   if (isMirrored(cloud_.frame))
     for (Triangle& t : result_.soup.triangles) t = flipped(t);

@@ -292,10 +292,6 @@ TEST(SelfIntersection, CappedCylinderHasNone) {
   EXPECT_GT(countSelfIntersections(p, soup.triangles), 0u);
 }
 
-// Triangles of neighbouring slabs of a CT grid (slices k - 1, k and k, k + 1, spacing 0.8633 mm
-// in plane, 1.25 mm between slices) meet only on slice k, where trianglesIntersect() decides in
-// 2D. Random lattice triangles in a small box, many sharing corners, must get the 3D test's
-// answer in both argument orders.
 // A stack of slices as a CT surface has them: slab triangles between neighbouring slices and
 // flat ones on a slice. Most candidate pairs touch across a slice plane, which the search settles
 // before the exact test where their corners on the plane cannot meet; the pairs are those of a
@@ -343,6 +339,10 @@ TEST(SelfIntersection, SlabSoupFindsEveryPairOfAScan) {
   EXPECT_EQ(brute, selfIntersectingPairs(p, tris));
 }
 
+// Triangles of neighbouring slabs of a CT grid (slices k - 1, k and k, k + 1, spacing 0.8633 mm
+// in plane, 1.25 mm between slices) meet only on slice k, where trianglesIntersect() decides in
+// 2D. Random lattice triangles in a small box, many sharing corners, must get the 3D test's
+// answer in both argument orders.
 TEST(SelfIntersection, TouchingAcrossASlicePlaneMatchesThe3dTest) {
   std::vector<Vec3> points;
   for (int k = 0; k < 3; ++k) {
