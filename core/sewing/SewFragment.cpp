@@ -519,7 +519,7 @@ class Sewer {
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
   const std::vector<Triangle>* pending_ = nullptr;  ///< the running fill's triangles so far
   std::optional<SewingResult> best_;  ///< the repair's least defective soup (counts.unrepaired)
-  /// Whether guard_ holds the whole soup (false after restoreBest() met a soup it refused).
+  /// Whether guard_ holds the whole soup (false after a rebuild the soup's half-edges refused).
   bool guardInStep_ = true;
   /// best_'s crossings and pinched vertices, then its islands left to merge.
   std::pair<std::size_t, std::size_t> bestRank_{};
