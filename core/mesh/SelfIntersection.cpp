@@ -230,14 +230,6 @@ class BoxTree {
   std::uint32_t firstNew_ = 0;
 };
 
-// Whether non-degenerate @p a and @p b (three distinct corners each) have the same corners: each
-// of a's is one of b's. No sort: this runs on every candidate pair.
-bool sameCorners(const Triangle& a, const Triangle& b) {
-  for (PointId v : a)
-    if (v != b[0] && v != b[1] && v != b[2]) return false;
-  return true;
-}
-
 // Whether triangles @p t and @p u, whose boxes @p bt and @p bu meet, are known not to intersect
 // because they touch across a plane z = c from either side and their corners on it cannot meet
 // beyond the ones they share. This is the first test of trianglesIntersect(), which decides

@@ -45,6 +45,14 @@ inline bool idsAreDense(std::span<const Triangle> triangles, PointId maxId) {
   return maxId <= 3 * triangles.size() + 64;
 }
 
+/// Whether @p a, whose three corners are distinct, and @p b have the same corners (in any order):
+/// each of a's is one of b's. No sort: the crossing searches ask it of every candidate pair.
+inline bool sameCorners(const Triangle& a, const Triangle& b) {
+  for (PointId v : a)
+    if (v != b[0] && v != b[1] && v != b[2]) return false;
+  return true;
+}
+
 /// The positions of a point cloud, for the functions that take plain vertex arrays.
 inline std::vector<Vec3> positionsOf(const PointCloud& cloud) {
   std::vector<Vec3> out;

@@ -26,8 +26,7 @@ void HalfEdgeGuard::unlink(PointId a, PointId b) {
 }
 
 bool HalfEdgeGuard::tryAdd(std::span<const Triangle> batch) {
-  std::vector<std::pair<PointId, PointId>>& added = added_;
-  added.clear();
+  added_.clear();
   bool ok = true;
   for (const Triangle& t : batch) {
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0] || hasTriangle(sorted(t))) {
@@ -40,20 +39,20 @@ bool HalfEdgeGuard::tryAdd(std::span<const Triangle> batch) {
         ok = false;
       } else {
         at(a).heads.push_back(b);
-        added.emplace_back(a, b);
+        added_.emplace_back(a, b);
       }
     }
     if (!ok) break;
   }
   if (!ok) {
-    for (const auto& [a, b] : added) unlink(a, b);
+    for (const auto& [a, b] : added_) unlink(a, b);
     return false;
   }
   for (const Triangle& t : batch) {
     const Triangle s = sorted(t);
     at(s[0]).triangles.emplace_back(s[1], s[2]);
   }
-  added.clear();  // its capacity stays; a copy of the guard copies no stale entries
+  added_.clear();  // its capacity stays; a copy of the guard copies no stale entries
   return true;
 }
 

@@ -595,10 +595,7 @@ bool Sewer::conflicts(const Triangle& t, const Triangle& u) const {
 
 bool Sewer::conflicts(const Triangle& t, bool tDegenerate, const Triangle& u,
                       bool uDegenerate) const {
-  if (tDegenerate) return true;
-  // t's three corners are distinct: u has the same corners when it has each of them.
-  if (std::ranges::all_of(t, [&](PointId v) { return std::ranges::find(u, v) != u.end(); }))
-    return true;
+  if (tDegenerate || sameCorners(t, u)) return true;  // t's corners are distinct
   if (uDegenerate) return false;
   return trianglesIntersect(positions_, t, u);
 }
@@ -934,16 +931,14 @@ bool Sewer::insideSlice(const Vec2& p, int slice) const {
 void Sewer::indexSliceEdges() {
   for (const auto& [slice, contours] : contoursBySlice_) {
     double lo = HUGE_VAL, hi = -HUGE_VAL;
+    std::size_t edgeCount = 0;  // a contour has as many edges as points
     for (std::uint32_t c : contours)
-      for (PointId v = cloud_.contourStart[c]; v < cloud_.contourStart[c + 1]; ++v) {
+      for (PointId v = cloud_.contourStart[c]; v < cloud_.contourStart[c + 1]; ++v, ++edgeCount) {
         lo = std::min(lo, cloud_[v].grid.y());
         hi = std::max(hi, cloud_[v].grid.y());
       }
     if (!(lo <= hi)) continue;  // no finite point: inside nothing, as a scan of its edges says
     SliceEdges& index = sliceEdges_[slice];
-    std::size_t edgeCount = 0;
-    for (std::uint32_t c : contours)
-      edgeCount += cloud_.contourStart[c + 1] - cloud_.contourStart[c];
     index.row0 = std::floor(lo);
     index.oneRow = !(std::floor(hi) - index.row0 < static_cast<double>(edgeCount));
     const std::size_t rows =
@@ -2249,7 +2244,8 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
 
   // The soup kept may be an earlier round's, with loops that round's fallback could not close
   // then (their half-edges were taken by triangles since dropped). Once more on it, with the
-  // guard and the slab index rebuilt for it; crossings the new triangles make are counted.
+  // guard and the slab index built afresh from it (a soup the guard refuses, with a doubled
+  // half-edge, is not extended); crossings the new triangles make are counted.
   // A loop of three collinear contour points cannot be closed: a flat triangle beside it has
   // an edge through its middle point (a T-junction). That triangle goes, and the larger loop it
   // leaves is closed instead.
