@@ -69,6 +69,20 @@ json patchJson(const FragmentMesher& m) {
           {"triangles", p.triangles}};
 }
 
+// How far apart the two surfaces are, each way, and where: a planner looks there first.
+json distanceJson(const DistanceReport& d, Frame frame) {
+  const auto point = [frame](const Vec3& p) {
+    const Vec3 q = inFrame(p, frame);
+    return json::array({q.x(), q.y(), q.z()});
+  };
+  return {{"hausdorff_mm", d.hausdorffMm},
+          {"mean_distance_mm", d.meanMm},
+          {"mesh_to_mc_mm", d.maxAToBMm},
+          {"mc_to_mesh_mm", d.maxBToAMm},
+          {"farthest_on_mesh_mm", point(d.farthestOnA)},
+          {"farthest_on_mc_mm", point(d.farthestOnB)}};
+}
+
 void runMesh(const MeshFlags& flags) {
   const auto start = std::chrono::steady_clock::now();
   PipelineOptions options = flags.params.options();
@@ -196,17 +210,17 @@ void runMesh(const MeshFlags& flags) {
       std::vector<Vec3> positions = positionsOf(m.cloud());
       const McComparison mc = compareWithMarchingCubes(
           pipeline.mask(i), m.cloud().frame, SurfaceView{positions, m.sewing().soup.triangles});
+      const Frame frame = flags.frame == "ras" ? Frame::Ras : Frame::Lps;
+      json outer = {{"triangles", mc.outer.triangles},
+                    {"volume_mm3", mc.outer.volumeMm3},
+                    {"voxel_volume_mm3", mc.outer.voxelVolumeMm3}};
+      outer.update(distanceJson(mc.outer.distance, frame));
       pj["mc"] = {{"triangles", mc.triangles},
                   {"vertices", mc.vertices},
                   {"seconds", mc.seconds},
                   {"volume_mm3", mc.volumeMm3},
-                  {"hausdorff_mm", mc.distance.hausdorffMm},
-                  {"mean_distance_mm", mc.distance.meanMm},
-                  {"outer",
-                   {{"triangles", mc.outer.triangles},
-                    {"volume_mm3", mc.outer.volumeMm3},
-                    {"hausdorff_mm", mc.outer.distance.hausdorffMm},
-                    {"mean_distance_mm", mc.outer.distance.meanMm}}}};
+                  {"outer", std::move(outer)}};
+      pj["mc"].update(distanceJson(mc.distance, frame));
       totals["mc_triangles"] = totals["mc_triangles"].get<std::size_t>() + mc.triangles;
       totals["mc_seconds"] = totals["mc_seconds"].get<double>() + mc.seconds;
       std::snprintf(mcText, sizeof mcText, " %9zu %7.2f %9.3f %10.2f %9.3f", mc.triangles,

@@ -12,6 +12,7 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -80,7 +81,14 @@ McComparison compareWithMarchingCubes(const PieceMask& piece, const GridFrame& f
   c.seconds = mc.seconds;
   c.volumeMm3 = signedVolume(mc.positions, mc.triangles);
   c.distance = surfaceDistance(ours, SurfaceView{mc.positions, mc.triangles}, options);
-  const McSurface outer = marchingCubesOfOuterContours(piece, frame);
+  PieceMask filled = piece;
+  filled.mask = fillHolesPerSlice(*piece.mask);
+  const McSurface outer = marchingCubes(filled, frame);
+  const auto* voxels = filled.mask->GetBufferPointer();
+  const std::size_t count = std::size_t(
+      std::count_if(voxels, voxels + filled.mask->GetLargestPossibleRegion().GetNumberOfPixels(),
+                    [](auto v) { return v != 0; }));
+  c.outer.voxelVolumeMm3 = double(count) * frame.spacing.prod();
   c.outer.triangles = outer.triangles.size();
   c.outer.volumeMm3 = signedVolume(outer.positions, outer.triangles);
   c.outer.distance = surfaceDistance(ours, SurfaceView{outer.positions, outer.triangles}, options);

@@ -58,13 +58,14 @@ std::vector<Vec3> samplePoints(const SurfaceView& s, std::size_t count, std::uin
 struct OneSided {
   double max = 0, sum = 0;
   std::size_t count = 0;
+  Vec3 farthest = Vec3::Zero();
 };
 
 OneSided measure(const std::vector<Vec3>& points, const TriangleTree& tree) {
   OneSided r;
   for (const Vec3& p : points) {
     const double d = tree.nearest(p).distance;
-    r.max = std::max(r.max, d);
+    if (d > r.max) r.max = d, r.farthest = p;
     r.sum += d;
   }
   r.count = points.size();
@@ -86,6 +87,8 @@ DistanceReport surfaceDistance(const SurfaceView& a, const SurfaceView& b,
   r.maxAToBMm = ab.max;
   r.maxBToAMm = ba.max;
   r.hausdorffMm = std::max(ab.max, ba.max);
+  r.farthestOnA = ab.farthest;
+  r.farthestOnB = ba.farthest;
   r.samplesA = ab.count;
   r.samplesB = ba.count;
   r.meanAToBMm = ab.count ? ab.sum / static_cast<double>(ab.count) : 0;

@@ -27,7 +27,9 @@ struct DistanceReport {
   double maxBToAMm = 0;
   double meanAToBMm = 0;
   double meanBToAMm = 0;
-  std::size_t samplesA = 0;  ///< points measured on A (vertices + random samples)
+  Vec3 farthestOnA = Vec3::Zero();  ///< the sample of A farthest from B (at maxAToBMm)
+  Vec3 farthestOnB = Vec3::Zero();  ///< the sample of B farthest from A (at maxBToAMm)
+  std::size_t samplesA = 0;         ///< points measured on A (vertices + random samples)
   std::size_t samplesB = 0;
 };
 

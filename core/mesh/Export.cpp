@@ -22,10 +22,6 @@ std::string spaceTag(Frame frame) {
   return frame == Frame::Lps ? "SPACE=LPS" : "SPACE=RAS";
 }
 
-Vec3 inFrame(const Vec3& p, Frame frame) {
-  return frame == Frame::Lps ? p : Vec3(-p.x(), -p.y(), p.z());
-}
-
 template <typename T>
 void put(std::string& out, T value) {
   static_assert(std::is_trivially_copyable_v<T>);
@@ -222,6 +218,10 @@ std::string encode(MeshArrays arrays, MeshFormat format, Frame frame,
 }
 
 }  // namespace
+
+Vec3 inFrame(const Vec3& p, Frame frame) {
+  return frame == Frame::Lps ? p : Vec3(-p.x(), -p.y(), p.z());
+}
 
 std::optional<MeshFormat> formatFromExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();

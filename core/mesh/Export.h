@@ -28,6 +28,9 @@ enum class Frame {
   Ras,  ///< x and y negated: what 3D Slicer uses internally
 };
 
+/// @p p (LPS, mm) in @p frame.
+Vec3 inFrame(const Vec3& p, Frame frame);
+
 struct ExportOptions {
   /// File format; when unset it follows the extension (.stl, .ply, .obj, .vtp).
   std::optional<MeshFormat> format;

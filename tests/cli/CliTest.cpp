@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <sys/wait.h>
 
 #include <array>
@@ -78,6 +80,37 @@ TEST_F(Cli, MeshesThePatellaAndWritesTheReport) {
   // No temporary file is left behind by the atomic writes.
   for (const auto& e : fs::directory_iterator(path("out")))
     EXPECT_EQ(e.path().extension(), ".stl") << e.path();
+}
+
+// With --compare-mc each piece says how far it is from marching cubes each way and where, in
+// the report's frame: the same points, x and y negated, in RAS.
+TEST_F(Cli, ReportsWhereTheMeshIsFarthestFromMarchingCubes) {
+  nlohmann::json mc[2];
+  const char* frames[2] = {"lps", "ras"};
+  for (int f = 0; f < 2; ++f) {
+    const std::string name = std::string("mc-") + frames[f];
+    const Result r =
+        cli("mesh phantom:patella --quiet --compare-mc --frame " + std::string(frames[f]) +
+            " --out " + path(name) + " --report " + path(name + ".json"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::ifstream in(path(name + ".json"));
+    mc[f] = nlohmann::json::parse(in)["pieces"][0]["mc"]["outer"];
+  }
+  for (const char* key :
+       {"triangles", "volume_mm3", "voxel_volume_mm3", "hausdorff_mm", "mean_distance_mm",
+        "mesh_to_mc_mm", "mc_to_mesh_mm", "farthest_on_mesh_mm", "farthest_on_mc_mm"})
+    EXPECT_TRUE(mc[0].contains(key)) << key;
+  EXPECT_EQ(mc[0]["hausdorff_mm"].get<double>(),
+            std::max(mc[0]["mesh_to_mc_mm"].get<double>(), mc[0]["mc_to_mesh_mm"].get<double>()));
+  EXPECT_GT(mc[0]["voxel_volume_mm3"].get<double>(), mc[0]["volume_mm3"].get<double>())
+      << "marching cubes cuts the voxels' corners";
+  for (const char* key : {"farthest_on_mesh_mm", "farthest_on_mc_mm"}) {
+    const auto &lps = mc[0][key], &ras = mc[1][key];
+    ASSERT_EQ(lps.size(), 3u);
+    EXPECT_EQ(-lps[0].get<double>(), ras[0].get<double>()) << key;
+    EXPECT_EQ(-lps[1].get<double>(), ras[1].get<double>()) << key;
+    EXPECT_EQ(lps[2].get<double>(), ras[2].get<double>()) << key;
+  }
 }
 
 // A piece whose sewing reaches its work limit is named on stderr, with the flag that raises it,

@@ -64,6 +64,21 @@ TEST(Distance, SphereToScaledCopyIsTheOffset) {
   EXPECT_EQ(r.meanMm, again.meanMm);
 }
 
+TEST(Distance, FarthestSampleIsWhereTheSurfacesPartMost) {
+  // B is A with one vertex pulled 3 mm out: the farthest sample of B is that vertex, and the
+  // farthest sample of A lies within the region under it.
+  const test::Surface a = test::uvSphere(10, 24, 48);
+  test::Surface b = a;
+  const PointId pulled = 200;
+  const Vec3 original = b.points[pulled];
+  b.points[pulled] = original * 1.3;
+  const DistanceReport r = surfaceDistance(view(a), view(b), {20000, 7});
+  EXPECT_EQ(b.points[pulled], r.farthestOnB);
+  EXPECT_NEAR(r.maxBToAMm, r.hausdorffMm, 1e-12);
+  EXPECT_GT(r.maxBToAMm, 2.5);
+  EXPECT_LT((r.farthestOnA - original).norm(), 5.0);
+}
+
 TEST(Distance, EmptySurfaceIsAnInputError) {
   const test::Surface a = test::tetrahedron();
   const test::Surface none;

@@ -226,6 +226,33 @@ TEST(Pipeline, ASaddleUnderABarIsClosedUnderTheBar) {
   EXPECT_LE(d.hausdorffMm, std::sqrt(3.0)) << "one voxel diagonal";
 }
 
+TEST(Pipeline, MarchingCubesComparisonCountsTheOuterSolidsVoxels) {
+  // A block 10 x 8 x 6 voxels (1 mm) with a closed cavity 4 x 4 x 3: the outer solid, each
+  // slice's holes filled, is the whole block.
+  LabelGrid labels;
+  labels.size = {16, 14, 9};
+  labels.voxels.assign(labels.count(), 0);
+  for (int k = 1; k < 7; ++k)
+    for (int j = 2; j < 10; ++j)
+      for (int i = 2; i < 12; ++i)
+        labels.at(i, j, k) = (k >= 3 && k < 6 && i >= 5 && i < 9 && j >= 4 && j < 8) ? 0 : 1;
+  Pipeline p;
+  runOnLabels(p, labels);
+  ASSERT_EQ(p.pieces().size(), 1u);
+  const FragmentMesher& m = *p.pieces().front();
+  ASSERT_TRUE(m.report().valid());
+  const std::vector<Vec3> ours = positionsOf(m.cloud());
+  const McComparison c =
+      compareWithMarchingCubes(p.mask(0), m.cloud().frame, {ours, m.sewing().soup.triangles});
+  EXPECT_DOUBLE_EQ(480.0, c.outer.voxelVolumeMm3);
+  EXPECT_LT(c.outer.volumeMm3, c.outer.voxelVolumeMm3);
+  EXPECT_LT(c.volumeMm3, c.outer.volumeMm3) << "the raw mask's cavity";
+  // The cavity's surface is the raw comparison's farthest part from ours, which has none there.
+  const Vec3 centre = m.cloud().frame.toPhysical(6.5, 5.5, 4.0);
+  EXPECT_EQ(c.distance.hausdorffMm, c.distance.maxBToAMm);
+  EXPECT_LT((c.distance.farthestOnB - centre).norm(), 3.0);
+}
+
 TEST(Pipeline, ASpurTouchingTheBodyOnTheNextSliceIsOneComponent) {
   // A spur beside a block starts one slice lower than the block's tongue that reaches it: its
   // first contour overlaps its own contour above and, by one voxel, the block's. Paired with its
