@@ -1364,44 +1364,65 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
 /// (strayArea: a lobe of one slice past the other's contour, tiled as a fan to a point or two
 /// across; or a bay that one slice has and the other covers) is re-filled with the lobe or bay
 /// capped flat over its own points (fillOverhang, longest ledges first), and the re-fill is kept
-/// when it takes at least half the stray area away. Marching cubes closes such a lobe flat half
-/// a slice off; the fan stood up to several millimetres from it (pelvis 001 label 1, 002 label 1).
-/// It runs on a clean soup, one step at a time, so a re-fill changes nothing else: the same
-/// boundary loop, its crossings checked against the slice pair and, for the cap, the neighbouring
-/// pair; and the whole polish is undone should the final check find a crossing. During the
-/// sewing itself the same caps started cascades (a cap changes which half-edges later fills may
-/// use), so they wait until here; only the sides of a bridge under a bar, where the bar's
-/// underside is the surface, get them at once.
+/// when it takes at least half the stray area away; a fan no re-fill of its own hole mends is
+/// re-filled together with a neighbouring step of its slice pair, on the same terms. Marching cubes
+/// closes such a lobe flat half a slice off; the fan stood up to several millimetres from it
+/// (pelvis 001 label 1, 002 label 1). It runs on a clean soup, a step (or a step and its neighbour)
+/// at a time, so a re-fill changes nothing else: the same boundary loop, its crossings checked
+/// against the slice pair and, for the cap, the neighbouring pair; and the whole polish is undone
+/// should the final check find a crossing. During the sewing itself the same caps started cascades
+/// (a cap changes which half-edges later fills may use), so they wait until here; only the sides of
+/// a bridge under a bar, where the bar's underside is the surface, get them at once.
 void Sewer::polishStrayFans() {
   const SewingResult saved = result_;
   const std::size_t steps = result_.steps.size();
   // The steps replaced: their triangles leave the guard and the index at once, the soup at the
   // end (one compaction; until then every step's range stays valid).
   std::vector<char> drop(result_.soup.size(), 0);
+  std::vector<char> used(steps, 0);  // a step replaced (alone or with a neighbour)
   std::size_t replaced = 0;
   polishing_ = true;
   strict_ = true;
-  for (std::size_t s = 0; s < steps; ++s) {
+  // The slice pair (k, k + 1) a step's triangles span, if they span one: a seam's or branch's
+  // own, a fallback loop's when all its corners lie on two neighbouring slices.
+  auto pairOf = [&](std::size_t s) -> std::optional<int> {
     const SewStep& step = result_.steps[s];
-    if ((step.kind != SewKind::Seam && step.kind != SewKind::Branch) || step.end == step.begin)
-      continue;
-    const int k = step.slice;
-    const std::size_t begin = step.begin, end = step.end;
-    const std::vector<Triangle> old(result_.soup.triangles.begin() + static_cast<long>(begin),
-                                    result_.soup.triangles.begin() + static_cast<long>(end));
-    const double stray = strayArea(old, k);
-    if (stray <= kStrayArea) continue;
+    if (step.end == step.begin) return std::nullopt;
+    if (step.kind == SewKind::Seam || step.kind == SewKind::Branch) return step.slice;
+    if (step.kind != SewKind::Fallback) return std::nullopt;
+    int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+    for (std::size_t t = step.begin; t < step.end; ++t)
+      for (PointId v : result_.soup.triangles[t]) {
+        lo = std::min(lo, cloud_[v].slice);
+        hi = std::max(hi, cloud_[v].slice);
+      }
+    return hi == lo + 1 ? std::optional<int>(lo) : std::nullopt;
+  };
+  // Re-fills the hole the steps @p group leave on slice pair @p k (the first step's loop when
+  // its boundary is not one walk); kept when it takes at least half of their stray area away.
+  auto refill = [&](const std::vector<std::size_t>& group, int k) {
+    std::vector<Triangle> old;
+    for (std::size_t s : group)
+      old.insert(old.end(),
+                 result_.soup.triangles.begin() + static_cast<long>(result_.steps[s].begin),
+                 result_.soup.triangles.begin() + static_cast<long>(result_.steps[s].end));
     // The re-fill keeps the boundary's orientation (the reverse is refused by the guard: the
     // neighbours hold those half-edges).
     std::optional<std::vector<PointId>> loop = boundaryLoop(old);
     // A saddle's loop may walk a slit both ways (a rung joining an island to the rim): the
     // step's boundary is then two loops with no walk of their own, and the job's loop is used
     // when the step's boundary is still exactly it.
-    if (!loop)
-      if (auto it = stepLoops_.find(s);
+    if (!loop && group.size() == 1)
+      if (auto it = stepLoops_.find(group[0]);
           it != stepLoops_.end() && loopRuns(it->second, boundaryHalfEdges(old)))
         loop = it->second;
-    if (!loop) continue;
+    if (!loop) return false;
+    const double stray = strayArea(old, k);
+    auto inGroup = [&](std::size_t t) {
+      for (std::size_t s : group)
+        if (t >= result_.steps[s].begin && t < result_.steps[s].end) return true;
+      return false;
+    };
     // Out of the guard and of every slice pair's index they are in (a ledge cap of the step
     // is in a neighbouring pair too) while the re-fill is tried.
     guard_.remove(old);
@@ -1409,8 +1430,7 @@ void Sewer::polishStrayFans() {
     for (const int pair : {k - 1, k, k + 1})
       if (auto it = slabIndex_.find(pair); it != slabIndex_.end()) {
         indexBefore[pair] = it->second;
-        std::erase_if(it->second,
-                      [&](const BoxGrid::Item& u) { return u.second >= begin && u.second < end; });
+        std::erase_if(it->second, [&](const BoxGrid::Item& u) { return inGroup(u.second); });
       }
     std::vector<Triangle> fill;
     std::vector<std::vector<PointId>> polylines;
@@ -1420,13 +1440,55 @@ void Sewer::polishStrayFans() {
       if (filled) guard_.remove(fill);
       guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
       for (auto& [pair, index] : indexBefore) slabIndex_[pair] = std::move(index);
-      continue;
+      return false;
     }
-    std::fill(drop.begin() + static_cast<long>(begin), drop.begin() + static_cast<long>(end), 1);
-    const SewStep original = step;
+    for (std::size_t s : group) {
+      std::fill(drop.begin() + static_cast<long>(result_.steps[s].begin),
+                drop.begin() + static_cast<long>(result_.steps[s].end), 1);
+      used[s] = 1;
+    }
+    const SewStep original = result_.steps[group[0]];
     addStep(branched ? SewKind::Branch : SewKind::Seam, original.node, original.patches, k, fill,
             std::move(polylines), original.widthMm);
     ++replaced;
+    return true;
+  };
+  // The steps on the same slice pair that share an edge with step @p s. Where the hierarchy
+  // split one hole in two, the stray fan's hole alone may have no honest tiling and the two
+  // holes together one (a fan of abdomen-ct label 1: 5.94 mm from marching cubes before,
+  // 5.51 after). Where the fan's true partner lies in a hole that shares no edge with it, this
+  // does not reach it (abdomen-ct label 4, docs/method.md §4).
+  auto neighbours = [&](std::size_t s, int k) {
+    std::set<std::pair<PointId, PointId>> edges;
+    for (std::size_t t = result_.steps[s].begin; t < result_.steps[s].end; ++t)
+      for (int e = 0; e < 3; ++e) {
+        const Triangle& tri = result_.soup.triangles[t];
+        edges.insert(std::minmax(tri[e], tri[(e + 1) % 3]));
+      }
+    std::vector<std::size_t> found;
+    for (std::size_t o = 0; o < steps; ++o) {
+      if (o == s || used[o] || pairOf(o) != k) continue;
+      bool shares = false;
+      for (std::size_t t = result_.steps[o].begin; t < result_.steps[o].end && !shares; ++t)
+        for (int e = 0; e < 3 && !shares; ++e) {
+          const Triangle& tri = result_.soup.triangles[t];
+          shares = edges.count(std::minmax(tri[e], tri[(e + 1) % 3])) > 0;
+        }
+      if (shares) found.push_back(o);
+    }
+    return found;
+  };
+  for (std::size_t s = 0; s < steps; ++s) {
+    if (used[s]) continue;
+    const SewStep& step = result_.steps[s];
+    if (step.kind != SewKind::Seam && step.kind != SewKind::Branch) continue;
+    const std::optional<int> k = pairOf(s);
+    if (!k) continue;
+    const std::vector<Triangle> old(result_.soup.triangles.begin() + static_cast<long>(step.begin),
+                                    result_.soup.triangles.begin() + static_cast<long>(step.end));
+    if (strayArea(old, *k) <= kStrayArea || refill({s}, *k)) continue;
+    for (std::size_t o : neighbours(s, *k))
+      if (refill({s, o}, *k)) break;
   }
   polishing_ = false;
   if (replaced == 0) return;

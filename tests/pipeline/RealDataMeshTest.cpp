@@ -165,8 +165,8 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
   const auto spacing = pipeline.labels()->GetSpacing();
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
   std::size_t large = 0, closed = 0, valid = 0, single = 0, flatDropped = 0;
-  for (const auto& piece : pipeline.pieces()) {
-    const FragmentMesher& m = *piece;
+  for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
+    const FragmentMesher& m = *pipeline.pieces()[i];
     SCOPED_TRACE("label " + std::to_string(m.contours().label));
     const MeshReport& r = m.report();
     EXPECT_EQ(r.verticesOffContours, 0u);
@@ -183,6 +183,16 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     // Clean by the sewing's own test, not only the least defective of its strategies: label 1
     // kept 2 crossing pairs or pinched vertices in every plain strategy until the seam fallback.
     EXPECT_EQ(m.sewing().counts.unrepaired, 0u);
+    if (m.contours().label == 1 && m.contours().piece == 0) {
+      // Its farthest fan from marching cubes stood 5.94 mm off until the stray-fan polish
+      // re-filled it together with its neighbour on the slice pair (5.51 mm, 2026-12-20); still
+      // over the 5.20 mm diagonal, so this bounds the regression, not the goal.
+      const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
+      const std::vector<Vec3> ours = positionsOf(m.cloud());
+      const DistanceReport d =
+          surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
+      EXPECT_LE(d.hausdorffMm, 5.6);
+    }
     closed += r.closed;
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
     single += r.components == 1;
