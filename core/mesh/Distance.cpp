@@ -65,10 +65,10 @@ OneSided measure(const std::vector<Vec3>& points, const TriangleTree& tree) {
   OneSided r;
   for (const Vec3& p : points) {
     const double d = tree.nearest(p).distance;
-    if (d > r.max) r.max = d, r.farthest = p;
+    if (d > r.max || r.count == 0) r.max = d, r.farthest = p;
+    ++r.count;
     r.sum += d;
   }
-  r.count = points.size();
   return r;
 }
 

@@ -1365,14 +1365,15 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
 /// across; or a bay that one slice has and the other covers) is re-filled with the lobe or bay
 /// capped flat over its own points (fillOverhang, longest ledges first), and the re-fill is kept
 /// when it takes at least half the stray area away; a fan no re-fill of its own hole mends is
-/// re-filled together with a neighbouring step of its slice pair, on the same terms. Marching cubes
-/// closes such a lobe flat half a slice off; the fan stood up to several millimetres from it
-/// (pelvis 001 label 1, 002 label 1). It runs on a clean soup, a step (or a step and its neighbour)
-/// at a time, so a re-fill changes nothing else: the same boundary loop, its crossings checked
-/// against the slice pair and, for the cap, the neighbouring pair; and the whole polish is undone
-/// should the final check find a crossing. During the sewing itself the same caps started cascades
-/// (a cap changes which half-edges later fills may use), so they wait until here; only the sides of
-/// a bridge under a bar, where the bar's underside is the surface, get them at once.
+/// re-filled together with a neighbouring step of its slice pair, on the same terms, and failing
+/// that with the region round it on its slice pair (walls in the bone counted with the strays).
+/// Marching cubes closes such a lobe flat half a slice off; the fan stood up to several millimetres
+/// from it (pelvis 001 label 1, 002 label 1). It runs on a clean soup, one hole at a time, so a
+/// re-fill changes nothing outside its hole: the same boundary loop, its crossings
+/// checked against the slice pair and, for the cap, the neighbouring pair; and the whole polish is
+/// undone should the final check find a crossing. During the sewing itself the same caps started
+/// cascades (a cap changes which half-edges later fills may use), so they wait until here; only the
+/// sides of a bridge under a bar, where the bar's underside is the surface, get them at once.
 void Sewer::polishStrayFans() {
   const SewingResult saved = result_;
   const std::size_t steps = result_.steps.size();
@@ -1398,66 +1399,79 @@ void Sewer::polishStrayFans() {
       }
     return hi == lo + 1 ? std::optional<int>(lo) : std::nullopt;
   };
-  // Re-fills the hole the steps @p group leave on slice pair @p k (the first step's loop when
-  // its boundary is not one walk); kept when it takes at least half of their stray area away.
-  auto refill = [&](const std::vector<std::size_t>& group, int k) {
+  // Re-fills the hole that the soup's triangles @p taken leave on slice pair @p k (or, for a
+  // step whose boundary is not one walk, its job's loop @p jobLoop); kept when @p measure of the
+  // re-fill is under half of theirs. The new step takes step @p primary's place in the tree.
+  using Measure = std::function<double(std::span<const Triangle>)>;
+  auto refill = [&](const std::vector<std::size_t>& taken, std::size_t primary, int k,
+                    const std::vector<PointId>* jobLoop, const Measure& measure) {
     std::vector<Triangle> old;
-    for (std::size_t s : group)
-      old.insert(old.end(),
-                 result_.soup.triangles.begin() + static_cast<long>(result_.steps[s].begin),
-                 result_.soup.triangles.begin() + static_cast<long>(result_.steps[s].end));
+    old.reserve(taken.size());
+    for (std::size_t t : taken) old.push_back(result_.soup.triangles[t]);
     // The re-fill keeps the boundary's orientation (the reverse is refused by the guard: the
     // neighbours hold those half-edges).
     std::optional<std::vector<PointId>> loop = boundaryLoop(old);
     // A saddle's loop may walk a slit both ways (a rung joining an island to the rim): the
     // step's boundary is then two loops with no walk of their own, and the job's loop is used
     // when the step's boundary is still exactly it.
-    if (!loop && group.size() == 1)
-      if (auto it = stepLoops_.find(group[0]);
-          it != stepLoops_.end() && loopRuns(it->second, boundaryHalfEdges(old)))
-        loop = it->second;
+    if (!loop && jobLoop && loopRuns(*jobLoop, boundaryHalfEdges(old))) loop = *jobLoop;
     if (!loop) return false;
-    const double stray = strayArea(old, k);
-    auto inGroup = [&](std::size_t t) {
-      for (std::size_t s : group)
-        if (t >= result_.steps[s].begin && t < result_.steps[s].end) return true;
-      return false;
-    };
-    // Out of the guard and of every slice pair's index they are in (a ledge cap of the step
-    // is in a neighbouring pair too) while the re-fill is tried.
+    // Every corner of what is taken must be on the loop: the re-fill's triangles are made of the
+    // loop's points alone, and a contour point inside the hole would leave the mesh.
+    {
+      std::vector<PointId> onLoop = *loop, corners;
+      for (const Triangle& t : old) corners.insert(corners.end(), t.begin(), t.end());
+      std::sort(onLoop.begin(), onLoop.end());
+      std::sort(corners.begin(), corners.end());
+      corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+      if (!std::includes(onLoop.begin(), onLoop.end(), corners.begin(), corners.end()))
+        return false;
+    }
+    const double before = measure(old);
+    std::vector<char> isTaken(result_.soup.size(), 0);
+    for (std::size_t t : taken) isTaken[t] = 1;
+    // Out of the guard and of every slice pair's index they are in (a flat triangle on a slice
+    // is in both pairs of that slice) while the re-fill is tried.
     guard_.remove(old);
     std::map<int, std::vector<BoxGrid::Item>> indexBefore;
     for (const int pair : {k - 1, k, k + 1})
       if (auto it = slabIndex_.find(pair); it != slabIndex_.end()) {
         indexBefore[pair] = it->second;
-        std::erase_if(it->second, [&](const BoxGrid::Item& u) { return inGroup(u.second); });
+        std::erase_if(it->second, [&](const BoxGrid::Item& u) {
+          return u.second < isTaken.size() && isTaken[u.second];
+        });
       }
     std::vector<Triangle> fill;
     std::vector<std::vector<PointId>> polylines;
     bool branched = false;
     const bool filled = fillJob(*loop, k, fill, polylines, branched);
-    if (!filled || 2.0 * strayArea(fill, k) >= stray) {
+    if (!filled || 2.0 * measure(fill) >= before) {
       if (filled) guard_.remove(fill);
       guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
       for (auto& [pair, index] : indexBefore) slabIndex_[pair] = std::move(index);
       return false;
     }
-    for (std::size_t s : group) {
-      std::fill(drop.begin() + static_cast<long>(result_.steps[s].begin),
-                drop.begin() + static_cast<long>(result_.steps[s].end), 1);
-      used[s] = 1;
+    for (std::size_t t : taken) {
+      drop[t] = 1;
+      used[result_.soup.step[t]] = 1;  // a step partly taken is not taken again whole
     }
-    const SewStep original = result_.steps[group[0]];
+    const SewStep original = result_.steps[primary];
     addStep(branched ? SewKind::Branch : SewKind::Seam, original.node, original.patches, k, fill,
             std::move(polylines), original.widthMm);
     ++replaced;
     return true;
   };
+  auto trianglesOf = [&](std::initializer_list<std::size_t> group) {
+    std::vector<std::size_t> taken;
+    for (std::size_t s : group)
+      for (std::size_t t = result_.steps[s].begin; t < result_.steps[s].end; ++t)
+        taken.push_back(t);
+    return taken;
+  };
   // The steps on the same slice pair that share an edge with step @p s. Where the hierarchy
   // split one hole in two, the stray fan's hole alone may have no honest tiling and the two
   // holes together one (a fan of abdomen-ct label 1: 5.94 mm from marching cubes before,
-  // 5.51 after). Where the fan's true partner lies in a hole that shares no edge with it, this
-  // does not reach it (abdomen-ct label 4, docs/method.md §4).
+  // 5.51 after).
   auto neighbours = [&](std::size_t s, int k) {
     std::set<std::pair<PointId, PointId>> edges;
     for (std::size_t t = result_.steps[s].begin; t < result_.steps[s].end; ++t)
@@ -1478,6 +1492,67 @@ void Sewer::polishStrayFans() {
     }
     return found;
   };
+  // A flat triangle on slice j with bone on both slices beside it (j - 1 and j + 1) at its
+  // centroid is a wall inside the bone, as a stray rung triangle is.
+  auto buried = [&](const Triangle& t) {
+    const int j = cloud_[t[0]].slice;
+    if (cloud_[t[1]].slice != j || cloud_[t[2]].slice != j) return false;
+    const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
+    return insideSlice(c, j - 1) && insideSlice(c, j) && insideSlice(c, j + 1);
+  };
+  auto gridArea = [&](const Triangle& t) {
+    return 0.5 * std::abs(orient(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid));
+  };
+  // The fan and what lies round it on its slice pair, when neither its hole nor it with a
+  // neighbour has an honest tiling: every triangle of the pair (or flat on one of its slices)
+  // whose centroid lies within the fan's extent, as far as they connect to the fan. There the
+  // fan's true partner may lie in a hole apart from it, capped flat under the bone (abdomen-ct
+  // label 4: a lobe of slice 35 closed flat, with slice 36's chain over it fanned to one point).
+  auto region = [&](std::size_t s, int k) {
+    Vec2 lo(HUGE_VAL, HUGE_VAL), hi(-HUGE_VAL, -HUGE_VAL);
+    for (std::size_t t = result_.steps[s].begin; t < result_.steps[s].end; ++t)
+      for (PointId v : result_.soup.triangles[t]) {
+        lo = lo.cwiseMin(cloud_[v].grid);
+        hi = hi.cwiseMax(cloud_[v].grid);
+      }
+    std::vector<char> candidate(drop.size(), 0);
+    for (std::size_t t = 0; t < drop.size(); ++t) {
+      if (drop[t]) continue;
+      const Triangle& tri = result_.soup.triangles[t];
+      const auto [a, b] = sliceRange(cloud_, tri);
+      // Flat ones only where they are walls in the bone: a cap that closes a ledge or a bay
+      // belongs to the surface, on whichever side of its slice that lies.
+      if (a < k || b > k + 1 || (a == b && !buried(tri))) continue;
+      const Vec2 c = (cloud_[tri[0]].grid + cloud_[tri[1]].grid + cloud_[tri[2]].grid) / 3.0;
+      candidate[t] = c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y();
+    }
+    std::map<std::pair<PointId, PointId>, std::vector<std::size_t>> byEdge;
+    for (std::size_t t = 0; t < drop.size(); ++t)
+      if (candidate[t])
+        for (int e = 0; e < 3; ++e) {
+          const Triangle& tri = result_.soup.triangles[t];
+          byEdge[std::minmax(tri[e], tri[(e + 1) % 3])].push_back(t);
+        }
+    std::vector<std::size_t> taken, stack;
+    for (std::size_t t = result_.steps[s].begin; t < result_.steps[s].end; ++t) {
+      candidate[t] = 0;
+      taken.push_back(t);
+      stack.push_back(t);
+    }
+    while (!stack.empty()) {
+      const Triangle tri = result_.soup.triangles[stack.back()];
+      stack.pop_back();
+      for (int e = 0; e < 3; ++e)
+        if (auto it = byEdge.find(std::minmax(tri[e], tri[(e + 1) % 3])); it != byEdge.end())
+          for (std::size_t u : it->second)
+            if (candidate[u]) {
+              candidate[u] = 0;
+              taken.push_back(u);
+              stack.push_back(u);
+            }
+    }
+    return taken;
+  };
   for (std::size_t s = 0; s < steps; ++s) {
     if (used[s]) continue;
     const SewStep& step = result_.steps[s];
@@ -1486,9 +1561,22 @@ void Sewer::polishStrayFans() {
     if (!k) continue;
     const std::vector<Triangle> old(result_.soup.triangles.begin() + static_cast<long>(step.begin),
                                     result_.soup.triangles.begin() + static_cast<long>(step.end));
-    if (strayArea(old, *k) <= kStrayArea || refill({s}, *k)) continue;
+    const Measure stray = [&](std::span<const Triangle> tris) { return strayArea(tris, *k); };
+    if (strayArea(old, *k) <= kStrayArea) continue;
+    const auto job = stepLoops_.find(s);
+    if (refill(trianglesOf({s}), s, *k, job != stepLoops_.end() ? &job->second : nullptr, stray))
+      continue;
+    bool mended = false;
     for (std::size_t o : neighbours(s, *k))
-      if (refill({s, o}, *k)) break;
+      if ((mended = refill(trianglesOf({s, o}), s, *k, nullptr, stray))) break;
+    if (mended) continue;
+    const Measure dishonest = [&](std::span<const Triangle> tris) {
+      double area = strayArea(tris, *k);
+      for (const Triangle& t : tris)
+        if (buried(t)) area += gridArea(t);
+      return area;
+    };
+    refill(region(s, *k), s, *k, nullptr, dishonest);
   }
   polishing_ = false;
   if (replaced == 0) return;

@@ -184,14 +184,16 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     // kept 2 crossing pairs or pinched vertices in every plain strategy until the seam fallback.
     EXPECT_EQ(m.sewing().counts.unrepaired, 0u);
     if (m.contours().label == 1 && m.contours().piece == 0) {
-      // Its farthest fan from marching cubes stood 5.94 mm off until the stray-fan polish
-      // re-filled it together with its neighbour on the slice pair (5.51 mm, 2026-12-20); still
-      // over the 5.20 mm diagonal, so this bounds the regression, not the goal.
+      // Its fans stood up to 5.94 mm from marching cubes until the stray-fan polish re-filled
+      // them with a neighbouring step (5.51 mm), then with the walls in the bone round them
+      // (5.10 mm, 2026-12-20): within the voxel diagonal, as issue 5 asks of every piece.
       const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
       const std::vector<Vec3> ours = positionsOf(m.cloud());
       const DistanceReport d =
           surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
-      EXPECT_LE(d.hausdorffMm, 5.6);
+      EXPECT_LE(d.hausdorffMm, std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] +
+                                         spacing[2] * spacing[2]))
+          << "one voxel diagonal";
     }
     closed += r.closed;
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
