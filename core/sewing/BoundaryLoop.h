@@ -20,6 +20,10 @@ std::vector<std::pair<PointId, PointId>> boundaryHalfEdges(std::span<const Trian
 /// disk).
 std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris);
 
+/// The boundary of @p tris as loops, each in the order of its half-edges; nullopt unless every
+/// boundary point begins exactly one boundary half-edge (the loops are simple and apart).
+std::optional<std::vector<std::vector<PointId>>> boundaryLoops(std::span<const Triangle> tris);
+
 /// Whether @p loop runs along exactly @p edges (boundaryHalfEdges of its fill): its consecutive
 /// points, less the slits it walks both ways (a fill joins a slit's two sides, so neither is on
 /// the boundary).

@@ -1404,7 +1404,8 @@ void Sewer::polishStrayFans() {
   // re-fill is under half of theirs. The new step takes step @p primary's place in the tree.
   using Measure = std::function<double(std::span<const Triangle>)>;
   auto refill = [&](const std::vector<std::size_t>& taken, std::size_t primary, int k,
-                    const std::vector<PointId>* jobLoop, const Measure& measure) {
+                    const std::vector<PointId>* jobLoop, const Measure& measure,
+                    bool joinTwoLoops = false) {
     std::vector<Triangle> old;
     old.reserve(taken.size());
     for (std::size_t t : taken) old.push_back(result_.soup.triangles[t]);
@@ -1415,6 +1416,29 @@ void Sewer::polishStrayFans() {
     // step's boundary is then two loops with no walk of their own, and the job's loop is used
     // when the step's boundary is still exactly it.
     if (!loop && jobLoop && loopRuns(*jobLoop, boundaryHalfEdges(old))) loop = *jobLoop;
+    // A region with two boundary loops (a fan, and apart from it a wall in the bone whose
+    // contour is the fan's true partner) is one hole once the two are joined by their shortest
+    // rung, walked both ways, as a ring's two contours are (planSlab).
+    if (!loop && joinTwoLoops)
+      if (const auto loops = boundaryLoops(old); loops && loops->size() == 2) {
+        const std::vector<PointId>&a = (*loops)[0], &b = (*loops)[1];
+        double best = std::numeric_limits<double>::infinity();
+        std::size_t at = 0, from = 0;
+        for (std::size_t i = 0; i < a.size(); ++i)
+          for (std::size_t j = 0; j < b.size(); ++j)
+            if (const double d = distanceMm(cloud_, a[i], b[j]);
+                d < best && cloud_[a[i]].slice != cloud_[b[j]].slice) {
+              best = d;
+              at = i;
+              from = j;
+            }
+        if (std::isfinite(best)) {
+          std::vector<PointId> joined(a.begin(), a.begin() + static_cast<long>(at) + 1);
+          for (std::size_t j = 0; j <= b.size(); ++j) joined.push_back(b[(from + j) % b.size()]);
+          joined.insert(joined.end(), a.begin() + static_cast<long>(at), a.end());
+          loop = std::move(joined);
+        }
+      }
     if (!loop) return false;
     // Every corner of what is taken must be on the loop: the re-fill's triangles are made of the
     // loop's points alone, and a contour point inside the hole would leave the mesh.
@@ -1551,6 +1575,12 @@ void Sewer::polishStrayFans() {
               stack.push_back(u);
             }
     }
+    // The walls in the bone within the fan's extent that do not touch it: with them the region
+    // may have two boundary loops, joined for the re-fill.
+    for (std::size_t t = 0; t < drop.size(); ++t)
+      if (candidate[t] && sliceRange(cloud_, result_.soup.triangles[t]).first ==
+                              sliceRange(cloud_, result_.soup.triangles[t]).second)
+        taken.push_back(t);
     return taken;
   };
   for (std::size_t s = 0; s < steps; ++s) {
@@ -1576,7 +1606,7 @@ void Sewer::polishStrayFans() {
         if (buried(t)) area += gridArea(t);
       return area;
     };
-    refill(region(s, *k), s, *k, nullptr, dishonest);
+    refill(region(s, *k), s, *k, nullptr, dishonest, true);
   }
   polishing_ = false;
   if (replaced == 0) return;

@@ -186,7 +186,8 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     if (m.contours().label == 1 && m.contours().piece == 0) {
       // Its fans stood up to 5.94 mm from marching cubes until the stray-fan polish re-filled
       // them with a neighbouring step (5.51 mm), then with the walls in the bone round them
-      // (5.10 mm, 2026-12-20): within the voxel diagonal, as issue 5 asks of every piece.
+      // (5.10 mm, then 4.75 with two loops joined; 2026-12-20): within the voxel diagonal (5.20
+      // mm), as issue 5 asks of every piece.
       const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
       const std::vector<Vec3> ours = positionsOf(m.cloud());
       const DistanceReport d =

@@ -48,5 +48,34 @@ TEST(BoundaryLoop, ALoopWithASlitRunsAlongTheRimAndTheHoleItJoins) {
   EXPECT_FALSE(loopRuns(rim, edges));
 }
 
+TEST(BoundaryLoop, LoopsOfAnAnnulusAndOfTwoDisks) {
+  // The annulus: its outer square as its triangles run it, its hole the other way round.
+  const auto rings = boundaryLoops(kAnnulus);
+  ASSERT_TRUE(rings);
+  ASSERT_EQ(2u, rings->size());
+  // Together they run exactly the boundary half-edges, each loop in its triangles' direction.
+  std::vector<std::pair<PointId, PointId>> walked;
+  for (const auto& loop : *rings)
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      walked.emplace_back(loop[i], loop[(i + 1) % loop.size()]);
+  std::sort(walked.begin(), walked.end());
+  EXPECT_EQ(boundaryHalfEdges(kAnnulus), walked);
+  std::vector<std::vector<PointId>> sorted = *rings;
+  for (auto& loop : sorted)
+    std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ((std::vector<PointId>{0, 1, 2, 3}), sorted[0]);
+  EXPECT_EQ((std::vector<PointId>{4, 7, 6, 5}), sorted[1]);
+  EXPECT_FALSE(boundaryLoop(kAnnulus)) << "not one loop";
+  // Two disks apart: two loops; two triangles touching at a corner: no simple loops.
+  const std::vector<Triangle> apart = {{0, 1, 2}, {3, 4, 5}};
+  const auto two = boundaryLoops(apart);
+  ASSERT_TRUE(two);
+  EXPECT_EQ(2u, two->size());
+  const std::vector<Triangle> bowtie = {{0, 1, 2}, {0, 3, 4}};
+  EXPECT_FALSE(boundaryLoops(bowtie));
+  EXPECT_FALSE(boundaryLoops(std::vector<Triangle>{}));
+}
+
 }  // namespace
 }  // namespace fm
