@@ -1419,6 +1419,14 @@ void Sewer::polishStrayFans() {
     // A region with two boundary loops (a fan, and apart from it a wall in the bone whose
     // contour is the fan's true partner) is one hole once the two are joined by their shortest
     // rung, walked both ways, as a ring's two contours are (planSlab).
+    // What is taken out must have the topology of what goes in, a disk (one loop) or an annulus
+    // (two loops joined): two disks apart replaced by one annulus add a handle to the surface
+    // (002 label 13 went from a sphere to a torus), and a disk put in for a disk with a handle
+    // takes one away (abdomen-ct label 1), changes nothing in the CT asked for. A step's own
+    // hole is the job's, and is taken as it is.
+    const bool own = taken.size() == result_.steps[primary].end - result_.steps[primary].begin;
+    const long euler = eulerCharacteristic(old);  // 1 for a disk, 0 for an annulus
+    if (!own && !(loop ? euler == 1 : euler == 0)) return false;
     if (!loop && joinTwoLoops)
       if (const auto loops = boundaryLoops(old); loops && loops->size() == 2) {
         const std::vector<PointId>&a = (*loops)[0], &b = (*loops)[1];
@@ -1469,7 +1477,9 @@ void Sewer::polishStrayFans() {
     std::vector<std::vector<PointId>> polylines;
     bool branched = false;
     const bool filled = fillJob(*loop, k, fill, polylines, branched);
-    if (!filled || 2.0 * measure(fill) >= before) {
+    // The re-fill's border must be the loop, less the slits it walks both ways (a joining rung):
+    // anything else would change what the rest of the soup is sewn to.
+    if (!filled || 2.0 * measure(fill) >= before || !loopRuns(*loop, boundaryHalfEdges(fill))) {
       if (filled) guard_.remove(fill);
       guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
       for (auto& [pair, index] : indexBefore) slabIndex_[pair] = std::move(index);

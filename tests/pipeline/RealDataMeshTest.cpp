@@ -185,9 +185,11 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     EXPECT_EQ(m.sewing().counts.unrepaired, 0u);
     if (m.contours().label == 1 && m.contours().piece == 0) {
       // Its fans stood up to 5.94 mm from marching cubes until the stray-fan polish re-filled
-      // them with a neighbouring step (5.51 mm), then with the walls in the bone round them
-      // (5.10 mm, then 4.75 with two loops joined; 2026-12-20): within the voxel diagonal (5.20
-      // mm), as issue 5 asks of every piece.
+      // them with their neighbours and the walls in the bone round them (4.91 mm, 2026-12-20):
+      // within the voxel diagonal (5.20 mm), as issue 5 asks of every piece. Re-filled without
+      // changing its topology: its Euler characteristic was -66 before and is still (the CGAL
+      // meshcheck agrees); a re-fill that took a handle away made it -64.
+      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -66);
       const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
       const std::vector<Vec3> ours = positionsOf(m.cloud());
       const DistanceReport d =
