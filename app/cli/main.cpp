@@ -3,12 +3,14 @@
 #include "Version.h"
 
 #include "core/geometry/Error.h"
+#include "core/pipeline/ProcessMemory.h"
 
 #include <itkMacro.h>
 
 #include <iostream>
 
 int main(int argc, char** argv) {
+  fm::keepFreedMemoryForReuse();
   CLI::App app{"FragMesh: compact, closed triangle meshes of bone fragments from CT"};
   app.set_version_flag("--version", fm::versionText("fragmesh-cli"));
   app.require_subcommand(1);

@@ -3,6 +3,7 @@
 // PATH is a DICOM folder, a volume file or phantom:KIND. --screenshots saves one PNG per view mode
 // of PATH into DIR and quits (the docs' screenshots are made this way).
 #include "app/cli/Version.h"
+#include "core/pipeline/ProcessMemory.h"
 #include "ui/MainWindow.h"
 #include "ui/SurfaceFormat.h"
 
@@ -15,6 +16,7 @@
 #include <exception>
 
 int main(int argc, char** argv) {
+  fm::keepFreedMemoryForReuse();
   // Before QApplication: Qt makes every context from the default format, and VTK needs 3.2 core.
   fm::ui::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
