@@ -216,11 +216,33 @@ std::size_t countDegenerateTriangles(std::span<const Vec3> positions,
 }
 
 std::size_t countDuplicateTriangles(std::span<const Triangle> triangles) {
-  std::vector<Triangle> sorted(triangles.begin(), triangles.end());
-  for (Triangle& t : sorted) std::sort(t.begin(), t.end());
-  std::sort(sorted.begin(), sorted.end());
-  return sorted.size() -
-         static_cast<std::size_t>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+  return countDuplicateTriangles(triangles, buildEdgeTable(triangles));
+}
+
+std::size_t countDuplicateTriangles(std::span<const Triangle> triangles, const EdgeTable& table) {
+  // Copies of a triangle share its edges, so they meet among each edge's few uses: a triangle
+  // is a copy when an earlier one there has its corners. A triangle of one point repeated has
+  // no edge; those are sorted apart (there are none on a sewn surface).
+  auto corners = [&](std::uint32_t t) {
+    Triangle c = triangles[t];
+    std::sort(c.begin(), c.end());
+    return c;
+  };
+  std::vector<char> copy(triangles.size(), 0);
+  for (std::size_t g = 0; g < table.edgeCount(); ++g) {
+    const std::span<const EdgeUse> uses = table.edge(g);
+    for (std::size_t i = 0; i < uses.size(); ++i)
+      for (std::size_t j = 0; j < uses.size(); ++j)
+        if (uses[j].triangle < uses[i].triangle &&
+            corners(uses[j].triangle) == corners(uses[i].triangle))
+          copy[uses[i].triangle] = 1;
+  }
+  std::vector<PointId> points;
+  for (const Triangle& t : triangles)
+    if (t[0] == t[1] && t[1] == t[2]) points.push_back(t[0]);
+  std::sort(points.begin(), points.end());
+  return static_cast<std::size_t>(std::count(copy.begin(), copy.end(), 1)) + points.size() -
+         static_cast<std::size_t>(std::unique(points.begin(), points.end()) - points.begin());
 }
 
 std::size_t countComponents(std::span<const Triangle> triangles) {
@@ -347,7 +369,7 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
   r.nonManifoldEdges = edges.nonManifold;
   r.inconsistentEdges = edges.inconsistent;
   r.nonManifoldVertices = countNonManifoldVertices(soup.triangles);
-  r.duplicates = countDuplicateTriangles(soup.triangles);
+  r.duplicates = countDuplicateTriangles(soup.triangles, table);
   const std::vector<std::size_t> label = componentLabels(soup.triangles.size(), table);
   r.components = label.empty() ? 0 : *std::max_element(label.begin(), label.end()) + 1;
   r.invertedComponents = countInvertedComponents(positions, soup.triangles, label, r.components);

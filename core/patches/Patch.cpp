@@ -8,9 +8,8 @@
 #include <Eigen/Geometry>  // cross
 #include <Eigen/LU>        // determinant
 #include <algorithm>
+#include <array>
 #include <cstdint>
-#include <set>
-#include <unordered_map>
 #include <unordered_set>
 
 namespace fm {
@@ -121,42 +120,90 @@ std::vector<Triangle> finalizeTriangles(const PointCloud& cloud, std::vector<Tri
                                         PatchStats& stats) {
   const GridFrame& f = cloud.frame;
   const bool mirrored = (f.direction * f.spacing.asDiagonal()).determinant() < 0.0;
-  std::set<Triangle> seen;
-  auto edgeKey = [](PointId a, PointId b) {
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+  // The corners as dense local ids. Each corner gets room for every edge whose lower end it is
+  // and every triangle whose lowest corner it is, counted over the raw triangles: flat arrays
+  // filled in raw order and scanned per corner (a few entries each), where node-based sets over
+  // the patch cost an allocation per entry (a third of the patch stage).
+  std::vector<PointId> ids;
+  ids.reserve(3 * raw.size());
+  for (const Triangle& t : raw) ids.insert(ids.end(), t.begin(), t.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<Triangle> local(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      local[i][k] =
+          static_cast<PointId>(std::lower_bound(ids.begin(), ids.end(), raw[i][k]) - ids.begin());
+  std::vector<std::uint32_t> edgeStart(ids.size() + 1, 0), keyStart(ids.size() + 1, 0);
+  for (const Triangle& t : local) {
+    ++keyStart[std::min({t[0], t[1], t[2]}) + 1];
+    for (int e = 0; e < 3; ++e) ++edgeStart[std::min(t[e], t[(e + 1) % 3]) + 1];
+  }
+  for (std::size_t v = 0; v < ids.size(); ++v) {
+    edgeStart[v + 1] += edgeStart[v];
+    keyStart[v + 1] += keyStart[v];
+  }
+  // An edge at its lower end: its upper end, and which of its two directions a kept triangle
+  // runs. A patch is a manifold piece of surface: every directed edge once, so every edge in at
+  // most two triangles.
+  struct Edge {
+    PointId upper = 0;
+    bool up = false, down = false;  // lower -> upper, upper -> lower
   };
-  std::unordered_set<std::uint64_t> halfEdges;
-  std::unordered_map<std::uint64_t, int> edgeUses;
+  std::vector<Edge> edges(edgeStart.back());
+  std::vector<std::array<PointId, 2>> keys(keyStart.back());  // the other two corners, sorted
+  std::vector<std::uint32_t> edgeEnd(edgeStart.begin(), edgeStart.end() - 1);
+  std::vector<std::uint32_t> keyEnd(keyStart.begin(), keyStart.end() - 1);
+  auto edgeOf = [&](PointId a, PointId b) -> Edge* {
+    const PointId lo = std::min(a, b), hi = std::max(a, b);
+    for (std::uint32_t i = edgeStart[lo]; i < edgeEnd[lo]; ++i)
+      if (edges[i].upper == hi) return &edges[i];
+    return nullptr;
+  };
   std::vector<Triangle> result;
   result.reserve(raw.size());
-  for (Triangle t : raw) {
-    Triangle key = t;
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    Triangle t = raw[i], l = local[i];
+    Triangle key = l;  // local ids keep the order of the ids
     std::sort(key.begin(), key.end());
     const Vec3 n = (cloud[t[1]].position - cloud[t[0]].position)
                        .cross(cloud[t[2]].position - cloud[t[0]].position);
-    if (key[0] == key[1] || key[1] == key[2] || n.squaredNorm() == 0.0 ||
-        !seen.insert(key).second) {
+    if (key[0] == key[1] || key[1] == key[2] || n.squaredNorm() == 0.0) {
       ++stats.degenerateDropped;
       continue;
     }
-    if (mirrored) std::swap(t[1], t[2]);
-    // A patch is a manifold piece of surface: every directed edge once, every edge in at most
-    // two triangles. Two strips of one cone can meet over a rung (a polyline paired twice on a
-    // branching slice pair); the later triangle is left out and its gap closed by the sewing.
+    // A triangle over the corners of one before it, kept or not, is a duplicate.
+    const std::array<PointId, 2> rest{key[1], key[2]};
+    const auto keysBegin = keys.begin() + keyStart[key[0]], keysEnd = keys.begin() + keyEnd[key[0]];
+    if (std::find(keysBegin, keysEnd, rest) != keysEnd) {
+      ++stats.degenerateDropped;
+      continue;
+    }
+    keys[keyEnd[key[0]]++] = rest;
+    if (mirrored) {
+      std::swap(t[1], t[2]);
+      std::swap(l[1], l[2]);
+    }
+    // Two strips of one cone can meet over a rung (a polyline paired twice on a branching slice
+    // pair); the later triangle is left out and its gap closed by the sewing.
     bool overused = false;
     for (int e = 0; e < 3 && !overused; ++e) {
-      const PointId a = t[e], b = t[(e + 1) % 3];
-      overused = halfEdges.count(edgeKey(a, b)) != 0 ||
-                 edgeUses[edgeKey(std::min(a, b), std::max(a, b))] >= 2;
+      const PointId a = l[e], b = l[(e + 1) % 3];
+      if (const Edge* edge = edgeOf(a, b))
+        overused = (a < b ? edge->up : edge->down) || (edge->up && edge->down);
     }
     if (overused) {
       ++stats.overusedDropped;
       continue;
     }
     for (int e = 0; e < 3; ++e) {
-      const PointId a = t[e], b = t[(e + 1) % 3];
-      halfEdges.insert(edgeKey(a, b));
-      ++edgeUses[edgeKey(std::min(a, b), std::max(a, b))];
+      const PointId a = l[e], b = l[(e + 1) % 3];
+      Edge* edge = edgeOf(a, b);
+      if (!edge) {
+        edge = &edges[edgeEnd[std::min(a, b)]++];
+        edge->upper = std::max(a, b);
+      }
+      (a < b ? edge->up : edge->down) = true;
     }
     result.push_back(t);
   }

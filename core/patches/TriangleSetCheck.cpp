@@ -23,15 +23,20 @@ void MinAngleHistogram::merge(const MinAngleHistogram& other) {
 }
 
 double minAngleDeg(const PointCloud& cloud, const Triangle& t) {
-  double smallest = 180.0;
+  // The smallest angle has the largest cotangent, u.v / |u x v|: one arctangent, at that corner.
+  double cotangent = -HUGE_VAL, sine = 0.0, cosine = 0.0;
   for (int k = 0; k < 3; ++k) {
     const Vec3 u = cloud[t[(k + 1) % 3]].position - cloud[t[k]].position;
     const Vec3 v = cloud[t[(k + 2) % 3]].position - cloud[t[k]].position;
-    const double area2 = u.cross(v).norm();
+    const double area2 = u.cross(v).norm(), dot = u.dot(v);
     if (area2 <= 0.0) return 0.0;
-    smallest = std::min(smallest, std::atan2(area2, u.dot(v)) * 180.0 / std::numbers::pi);
+    if (dot / area2 > cotangent) {
+      cotangent = dot / area2;
+      sine = area2;
+      cosine = dot;
+    }
   }
-  return smallest;
+  return std::atan2(sine, cosine) * 180.0 / std::numbers::pi;
 }
 
 TriangleSetReport checkTriangles(const PointCloud& cloud, std::span<const Triangle> triangles,

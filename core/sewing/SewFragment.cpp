@@ -416,8 +416,9 @@ class Sewer {
   bool repairRound(int round);
   std::size_t mergeIslands(const std::vector<std::pair<int, int>>& slices, std::vector<char>& drop,
                            bool overlaps) const;
-  /// Drops the soup triangles flagged in @p drop, keeping the step log a replay of the soup.
-  void dropTriangles(const std::vector<char>& drop);
+  /// Drops the soup triangles flagged in @p drop, keeping the step log a replay of the soup,
+  /// from the slab index, and from the guard unless they are out of it already (@p inGuard).
+  void dropTriangles(const std::vector<char>& drop, bool inGuard = true);
   void rebuildSlabIndex();
   /// Takes the repair's least defective soup (best_) back, with the guard and the slab index
   /// rebuilt for it: they were the later soup's.
@@ -1622,9 +1623,7 @@ void Sewer::polishStrayFans() {
   if (replaced == 0) return;
   const std::size_t appended = result_.soup.size() - drop.size();
   drop.resize(result_.soup.size(), 0);
-  HalfEdgeGuard guard = guard_;  // holds the re-fills, not the old triangles dropTriangles takes
-  dropTriangles(drop);
-  guard_ = std::move(guard);
+  dropTriangles(drop, false);  // the re-fills took the old triangles out of the guard
   // The rest of the soup was free of crossings; only pairs with a re-filled triangle can cross.
   if (!selfIntersectingPairs(positions_, result_.soup.triangles, result_.soup.size() - appended)
            .empty()) {
@@ -1856,7 +1855,7 @@ bool Sewer::keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& 
   return false;
 }
 
-void Sewer::dropTriangles(const std::vector<char>& drop) {
+void Sewer::dropTriangles(const std::vector<char>& drop, bool inGuard) {
   TriangleSoup kept;
   std::size_t at = 0;
   for (std::size_t s = 0; s < result_.steps.size(); ++s) {
@@ -1864,7 +1863,7 @@ void Sewer::dropTriangles(const std::vector<char>& drop) {
     const std::size_t begin = kept.size();
     for (; at < step.end; ++at) {
       if (drop[at]) {
-        guard_.remove(std::span<const Triangle>(&result_.soup.triangles[at], 1));
+        if (inGuard) guard_.remove(std::span<const Triangle>(&result_.soup.triangles[at], 1));
         --result_.counts.trianglesByKind[static_cast<std::size_t>(step.kind)];
         continue;
       }

@@ -170,6 +170,18 @@ TEST(Validate, DegenerateAndDuplicateTriangles) {
   EXPECT_FALSE(r.valid());
 }
 
+TEST(Validate, EveryCopyOfATriangleIsCountedOnce) {
+  // Copies found through the edges they share: three of one triangle in both orientations,
+  // degenerate ones with a repeated corner (their one edge), and points (no edge at all).
+  const std::vector<Triangle> tris = {{0, 1, 2}, {3, 4, 5}, {2, 1, 0}, {1, 2, 0},
+                                      {6, 6, 7}, {6, 7, 6}, {7, 6, 7}, {8, 8, 8},
+                                      {8, 8, 8}, {9, 9, 9}, {3, 5, 4}, {0, 1, 3}};
+  // 2 copies of (0 1 2), 1 of (6 6 7), 1 of (8 8 8), 1 of (3 4 5); (7 6 7) and (9 9 9) are new.
+  EXPECT_EQ(5u, countDuplicateTriangles(tris));
+  EXPECT_EQ(5u, countDuplicateTriangles(tris, buildEdgeTable(tris)));
+  EXPECT_EQ(0u, countDuplicateTriangles(std::vector<Triangle>{{0, 1, 2}, {0, 2, 3}, {0, 3, 1}}));
+}
+
 TEST(Validate, ComponentsConnectThroughEdgesOnly) {
   Surface s = tetrahedron();
   const Surface far = tetrahedron(Vec3(100, 0, 0));
