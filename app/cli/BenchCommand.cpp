@@ -14,8 +14,10 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <vector>
 
 namespace fm::cli {
 namespace fs = std::filesystem;
@@ -34,20 +36,34 @@ double peakRssBytes() {
   return double(usage.ru_maxrss) * 1024.0;  // Linux reports KiB
 }
 
-/// Re-runs the pipeline after @p change and returns the wall time of that run.
+/// Re-runs the pipeline @p repeat times, after @p change and back again in turn (each run re-runs
+/// the stages the change affects), and returns the wall time of each run. The options are left
+/// changed when @p repeat is odd.
 template <typename Change>
-double latency(Pipeline& pipeline, Change change) {
-  PipelineOptions o = pipeline.options();
-  change(o);
-  pipeline.setOptions(o);
-  const auto start = Clock::now();
-  pipeline.run();
-  return since(start);
+std::vector<double> latency(Pipeline& pipeline, Change change, int repeat) {
+  const PipelineOptions before = pipeline.options();
+  PipelineOptions after = before;
+  change(after);
+  std::vector<double> runs;
+  for (int r = 0; r < repeat; ++r) {
+    pipeline.setOptions(r % 2 == 0 ? after : before);
+    const auto start = Clock::now();
+    pipeline.run();
+    runs.push_back(since(start));
+  }
+  return runs;
+}
+
+double median(std::vector<double> runs) {
+  std::sort(runs.begin(), runs.end());
+  const std::size_t n = runs.size();
+  return n == 0 ? 0.0 : n % 2 ? runs[n / 2] : 0.5 * (runs[n / 2 - 1] + runs[n / 2]);
 }
 
 struct BenchFlags {
   std::string input, labels, out;
   int threads = 0;
+  int repeat = 3;
   std::vector<int> labelsWanted;
   ParameterFlags params;
 };
@@ -128,21 +144,34 @@ void runBench(const BenchFlags& flags) {
     j["stages"][toString(s)] = sum[index(s)];
   j["stages"]["export"] = exportTotal;
 
-  // Live latencies: what a slider move in the viewer costs.
-  const double resew = latency(pipeline, [](PipelineOptions& o) { o.sewing.maxGapMm += 0.5; });
-  const double repatch =
-      latency(pipeline, [](PipelineOptions& o) { o.patches.finishFactor += 0.25; });
-  const double recluster = latency(pipeline, [&](PipelineOptions& o) {
-    o.clusterDistanceMm =
-        (o.clusterDistanceMm > 0 ? o.clusterDistanceMm
-                                 : pipeline.pieces().front()->clusterDistanceMm()) +
-        0.5;
-  });
-  const double retree = latency(pipeline, [](PipelineOptions& o) { o.tree.maxLeafPoints += 100; });
+  // Live latencies: what a slider move in the viewer costs, the median of --repeat runs (one
+  // run of a 100 k-point piece varies by 10-20 % on a busy machine).
+  const int repeat = flags.repeat;
+  const std::vector<double> resewRuns = latency(
+      pipeline, [](PipelineOptions& o) { o.sewing.maxGapMm += 0.5; }, repeat);
+  const std::vector<double> repatchRuns = latency(
+      pipeline, [](PipelineOptions& o) { o.patches.finishFactor += 0.25; }, repeat);
+  const std::vector<double> reclusterRuns = latency(
+      pipeline,
+      [&](PipelineOptions& o) {
+        o.clusterDistanceMm =
+            (o.clusterDistanceMm > 0 ? o.clusterDistanceMm
+                                     : pipeline.pieces().front()->clusterDistanceMm()) +
+            0.5;
+      },
+      repeat);
+  const std::vector<double> retreeRuns = latency(
+      pipeline, [](PipelineOptions& o) { o.tree.maxLeafPoints += 100; }, repeat);
+  const double resew = median(resewRuns), repatch = median(repatchRuns),
+               recluster = median(reclusterRuns), retree = median(retreeRuns);
   j["latency_seconds"] = {{"resew", resew},
                           {"repatch", repatch},
                           {"recluster", recluster},
                           {"remesh_from_contours", retree}};
+  j["latency_runs_seconds"] = {{"resew", resewRuns},
+                               {"repatch", repatchRuns},
+                               {"recluster", reclusterRuns},
+                               {"remesh_from_contours", retreeRuns}};
   j["totals"] = {{"contour_points", points},
                  {"triangles", triangles},
                  {"mc_triangles", mcTriangles},
@@ -159,9 +188,9 @@ void runBench(const BenchFlags& flags) {
       oursTotal, mcTotal, mcTotal > 0 ? oursTotal / mcTotal : 0.0,
       points ? 1e6 * oursTotal / double(points) : 0.0);
   std::printf(
-      "latency: re-sew %.1f ms, re-patch %.1f ms, re-cluster %.1f ms, re-mesh from contours %.1f "
-      "ms\n",
-      1e3 * resew, 1e3 * repatch, 1e3 * recluster, 1e3 * retree);
+      "latency (median of %d): re-sew %.1f ms, re-patch %.1f ms, re-cluster %.1f ms, re-mesh from "
+      "contours %.1f ms\n",
+      repeat, 1e3 * resew, 1e3 * repatch, 1e3 * recluster, 1e3 * retree);
   std::printf("peak memory %.0f MiB = %.2fx the input volume (%.0f MiB as float)\n",
               peakRssBytes() / 1048576, peakRssBytes() / inputBytes, inputBytes / 1048576);
   if (!flags.out.empty()) {
@@ -184,6 +213,11 @@ void addBenchCommand(CLI::App& app) {
   cmd->add_option("--threads", flags->threads,
                   "pieces meshed at once (0 = one per core); the work within a piece uses every "
                   "core either way")
+      ->capture_default_str();
+  cmd->add_option("--repeat", flags->repeat,
+                  "runs per live latency, after the change and back in turn; the median is "
+                  "reported")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   flags->params.add(*cmd);
   cmd->callback([flags] { runBench(*flags); });

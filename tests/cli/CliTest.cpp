@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 namespace {
 namespace fs = std::filesystem;
@@ -134,6 +135,23 @@ TEST_F(Cli, SaysWhenAPiecesSewingStoppedAtItsWorkLimit) {
   EXPECT_EQ(d.output.find("work limit"), std::string::npos) << d.output;
   std::ifstream in2(path("report2.json"));
   EXPECT_FALSE(nlohmann::json::parse(in2)["pieces"][0]["sewing"]["work_limit_reached"].get<bool>());
+}
+
+TEST_F(Cli, BenchReportsTheMedianOfEachLatencysRuns) {
+  // Values are timings: only their structure is checked, never their size.
+  const Result r = cli("bench phantom:patella --repeat 3 --json " + path("bench.json"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("median of 3"), std::string::npos) << r.output;
+  std::ifstream in(path("bench.json"));
+  const auto bench = nlohmann::json::parse(in);
+  for (const char* key : {"resew", "repatch", "recluster", "remesh_from_contours"}) {
+    std::vector<double> runs = bench["latency_runs_seconds"][key].get<std::vector<double>>();
+    ASSERT_EQ(runs.size(), 3u) << key;
+    std::sort(runs.begin(), runs.end());
+    EXPECT_GT(runs[0], 0.0) << key;
+    EXPECT_EQ(bench["latency_seconds"][key].get<double>(), runs[1]) << key;
+  }
+  EXPECT_NE(cli("bench phantom:patella --repeat 0").code, 0);
 }
 
 TEST_F(Cli, BadInputGivesAClearMessageAndExitCode1) {
