@@ -41,26 +41,31 @@ double minAngleDeg(const PointCloud& cloud, const Triangle& t) {
 
 TriangleSetReport checkTriangles(const PointCloud& cloud, std::span<const Triangle> triangles,
                                  std::span<const PointId> points) {
-  // One sorted edge table and sorted id lists, as the mesh validators do: this runs once per
-  // patch, so it must stay linear in the patch (up to the sorts).
+  // The checks run on the triangles over dense local ids (their corners, sorted, are also the
+  // points used), where the edge table and the fan check take their linear paths: this runs
+  // once per patch, so it must stay linear in the patch (up to the sorts).
   TriangleSetReport report;
   report.triangles = triangles.size();
-  std::vector<Triangle> keys(triangles.begin(), triangles.end());
   std::vector<PointId> used;
   used.reserve(3 * triangles.size());
-  for (Triangle& key : keys) {
-    const double angle = minAngleDeg(cloud, key);
-    std::sort(key.begin(), key.end());
-    if (key[0] == key[1] || key[1] == key[2] || angle <= 0.0)
+  for (const Triangle& t : triangles) {
+    const double angle = minAngleDeg(cloud, t);
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || angle <= 0.0)
       ++report.degenerateTriangles;
     else
       report.minAngles.add(angle);
-    used.insert(used.end(), key.begin(), key.end());
+    used.insert(used.end(), t.begin(), t.end());
   }
-  std::sort(keys.begin(), keys.end());
-  for (std::size_t i = 1; i < keys.size(); ++i) report.duplicateTriangles += keys[i] == keys[i - 1];
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  std::vector<Triangle> local(triangles.size());
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      local[i][k] = static_cast<PointId>(
+          std::lower_bound(used.begin(), used.end(), triangles[i][k]) - used.begin());
 
-  const EdgeTable table = buildEdgeTable(triangles);
+  const EdgeTable table = buildEdgeTable(local);
+  report.duplicateTriangles = countDuplicateTriangles(local, table);
   for (std::size_t g = 0; g < table.edgeCount(); ++g) {
     const std::span<const EdgeUse> uses = table.edge(g);
     if (uses.size() > 2) ++report.nonManifoldEdges;
@@ -70,10 +75,8 @@ TriangleSetReport checkTriangles(const PointCloud& cloud, std::span<const Triang
     // A directed edge used twice: two neighbours disagree on which side is outside.
     report.misorientedEdges += (forward > 1) + (std::ssize(uses) - forward > 1);
   }
-  report.nonManifoldVertices = countNonManifoldVertices(triangles);
+  report.nonManifoldVertices = countNonManifoldVertices(local);
 
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
   std::vector<PointId> wanted(points.begin(), points.end());
   std::sort(wanted.begin(), wanted.end());
   wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());

@@ -2069,13 +2069,12 @@ std::size_t Sewer::mergeIslands(const std::vector<std::pair<int, int>>& slices,
   const std::vector<Triangle>& tris = result_.soup.triangles;
   if (tris.empty()) return 0;
   const std::vector<std::size_t> component = componentLabels(tris.size(), buildEdgeTable(tris));
-  std::map<std::size_t, std::size_t> sizes;
+  // Labels are 0 .. components - 1; the largest is the first of the most triangles.
+  std::vector<std::size_t> sizes(*std::max_element(component.begin(), component.end()) + 1, 0);
   for (std::size_t c : component) ++sizes[c];
   if (sizes.size() < 2) return 0;
-  const std::size_t largest =
-      std::max_element(sizes.begin(), sizes.end(), [](const auto& a, const auto& b) {
-        return a.second < b.second;
-      })->first;
+  const auto largest =
+      static_cast<std::size_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
   // The island contours with a cap, and the slice each cap faces.
   std::map<std::uint32_t, std::set<int>> facing;  // contour -> slices its triangles reach
   std::set<std::uint32_t> capped;
