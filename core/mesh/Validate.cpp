@@ -220,22 +220,35 @@ std::size_t countDuplicateTriangles(std::span<const Triangle> triangles) {
 }
 
 std::size_t countDuplicateTriangles(std::span<const Triangle> triangles, const EdgeTable& table) {
-  // Copies of a triangle share its edges, so they meet among each edge's few uses: a triangle
-  // is a copy when an earlier one there has its corners. A triangle of one point repeated has
-  // no edge; those are sorted apart (there are none on a sewn surface).
+  // Copies of a triangle share its edges, so they meet among each edge's uses: a triangle is a
+  // copy when an earlier one there has its corners. An edge's uses are sorted by corners when
+  // there are more than two (a non-manifold edge, or many copies), so no edge costs more than
+  // its sort. A triangle of one point repeated has no edge; those are sorted apart (there are
+  // none on a sewn surface).
   auto corners = [&](std::uint32_t t) {
     Triangle c = triangles[t];
     std::sort(c.begin(), c.end());
     return c;
   };
   std::vector<char> copy(triangles.size(), 0);
+  std::vector<std::pair<Triangle, std::uint32_t>> group;
   for (std::size_t g = 0; g < table.edgeCount(); ++g) {
     const std::span<const EdgeUse> uses = table.edge(g);
-    for (std::size_t i = 0; i < uses.size(); ++i)
-      for (std::size_t j = 0; j < uses.size(); ++j)
-        if (uses[j].triangle < uses[i].triangle &&
-            corners(uses[j].triangle) == corners(uses[i].triangle))
-          copy[uses[i].triangle] = 1;
+    if (uses.size() == 2) {
+      const std::uint32_t a = uses[0].triangle, b = uses[1].triangle;
+      if (a != b && corners(a) == corners(b)) copy[std::max(a, b)] = 1;
+      continue;
+    }
+    if (uses.size() < 2) continue;
+    group.clear();
+    for (const EdgeUse& u : uses) group.emplace_back(corners(u.triangle), u.triangle);
+    std::sort(group.begin(), group.end());
+    // In each run of equal corners the first triangle is the original (a triangle with a
+    // repeated corner is in its run twice).
+    for (std::size_t i = 1, first = 0; i < group.size(); ++i) {
+      if (group[i].first != group[first].first) first = i;
+      if (group[i].second != group[first].second) copy[group[i].second] = 1;
+    }
   }
   std::vector<PointId> points;
   for (const Triangle& t : triangles)

@@ -51,7 +51,8 @@ std::size_t countDegenerateTriangles(std::span<const Vec3> positions,
 /// Triangles with the same three indices as an earlier triangle, in either orientation (the
 /// first copy is not counted, so two identical triangles count 1).
 std::size_t countDuplicateTriangles(std::span<const Triangle> triangles);
-/// The same count from the edge table of @p triangles (buildEdgeTable()), in time linear in it.
+/// The same count from the edge table of @p triangles (buildEdgeTable()): linear in the table
+/// where every edge has at most two uses, an edge of more costs the sort of its uses.
 std::size_t countDuplicateTriangles(std::span<const Triangle> triangles, const EdgeTable& table);
 
 /// Connected components of triangles, two triangles being connected when they share an edge.

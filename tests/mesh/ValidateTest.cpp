@@ -180,6 +180,13 @@ TEST(Validate, EveryCopyOfATriangleIsCountedOnce) {
   EXPECT_EQ(5u, countDuplicateTriangles(tris));
   EXPECT_EQ(5u, countDuplicateTriangles(tris, buildEdgeTable(tris)));
   EXPECT_EQ(0u, countDuplicateTriangles(std::vector<Triangle>{{0, 1, 2}, {0, 2, 3}, {0, 3, 1}}));
+  // Many copies on one edge, mixed with other triangles on it (a non-manifold fan).
+  std::vector<Triangle> fan;
+  for (PointId k = 0; k < 1000; ++k) {
+    fan.push_back({0, 1, 2 + (k % 10)});
+    fan.push_back({1, 0, 2 + (k % 7)});
+  }
+  EXPECT_EQ(2000u - 10u, countDuplicateTriangles(fan));
 }
 
 TEST(Validate, ComponentsConnectThroughEdgesOnly) {

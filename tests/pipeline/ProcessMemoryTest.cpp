@@ -10,12 +10,15 @@
 namespace fm {
 namespace {
 
-// A block larger than glibc's largest mapping threshold (32 MiB) is mapped on its own and
-// unmapped when freed, unless the allocator was told to keep freed memory: then it is carved
+// A block larger than glibc's largest automatic mapping threshold (32 MiB) is mapped on its own
+// and unmapped when freed, unless the allocator was told to keep freed memory: then it is carved
 // from the heap and, freed, stays there as free space the next allocation reuses.
 TEST(ProcessMemory, AFreedVolumeSizedBlockStaysInTheHeapForReuse) {
-  if (!keepFreedMemoryForReuse())
-    GTEST_SKIP() << "the allocator is not glibc's (a sanitizer's): nothing to keep";
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  EXPECT_FALSE(keepFreedMemoryForReuse());
+  GTEST_SKIP() << "malloc is the sanitizer's: glibc's settings do not apply";
+#endif
+  ASSERT_TRUE(keepFreedMemoryForReuse()) << "glibc refused a setting";
   constexpr std::size_t kBytes = 64u << 20;
   const struct mallinfo2 before = mallinfo2();
   void* volatile block = std::malloc(kBytes);
