@@ -17,9 +17,9 @@ namespace fm {
 ///
 /// What it costs: memory freed below the heap's top stays with the process, so its resident
 /// size stays near its high-water mark (the viewer's too, between studies), and a free block
-/// that no later request fits can raise the peak. Measured, the peak moved by at most 2 % on the
-/// pelves and the scaling series up to 1 M points. Threads other than the first allocate from
-/// heaps of at most 64 MiB, where glibc still maps larger blocks.
+/// that no later request fits can raise the peak: measured, by under 1 % on the pelves and by
+/// 4.6 % on the scaling series' 1 M-point phantom (5 047 -> 5 279 MiB). Threads other than the
+/// first allocate from heaps of at most 64 MiB, where glibc still maps larger blocks.
 /// Returns false, changing nothing, when malloc is not glibc's (a sanitizer build).
 bool keepFreedMemoryForReuse();
 
