@@ -45,6 +45,30 @@ inline bool idsAreDense(std::span<const Triangle> triangles, PointId maxId) {
   return maxId <= 3 * triangles.size() + 64;
 }
 
+/// Triangles relabelled over dense ids: `ids` are their corners' ids, sorted, each once, and
+/// `triangles[t][k]` is the position of the original corner in `ids`. The relabelling keeps the
+/// ids' order, so sorted corners, edge directions and "lower end" stay what they were.
+struct DenseTriangles {
+  std::vector<PointId> ids;
+  std::vector<Triangle> triangles;
+};
+
+/// @p triangles over dense ids (DenseTriangles): tables indexed by id then cost the number of
+/// corners, not the largest id (a patch's ids are spread over the whole cloud).
+inline DenseTriangles withDenseIds(std::span<const Triangle> triangles) {
+  DenseTriangles out;
+  out.ids.reserve(3 * triangles.size());
+  for (const Triangle& t : triangles) out.ids.insert(out.ids.end(), t.begin(), t.end());
+  std::sort(out.ids.begin(), out.ids.end());
+  out.ids.erase(std::unique(out.ids.begin(), out.ids.end()), out.ids.end());
+  out.triangles.resize(triangles.size());
+  for (std::size_t i = 0; i < triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      out.triangles[i][k] = static_cast<PointId>(
+          std::lower_bound(out.ids.begin(), out.ids.end(), triangles[i][k]) - out.ids.begin());
+  return out;
+}
+
 /// Whether @p a, whose three corners are distinct, and @p b have the same corners (in any order):
 /// each of a's is one of b's. No sort: the crossing searches ask it of every candidate pair.
 inline bool sameCorners(const Triangle& a, const Triangle& b) {

@@ -152,19 +152,9 @@ std::vector<PointId> nonManifoldVertices(std::span<const Triangle> triangles) {
   };
   const PointId maxId = maxPointId(triangles);
   if (!idsAreDense(triangles, maxId)) {  // sparse ids: bucket their ranks instead
-    std::vector<PointId> ids;
-    ids.reserve(3 * triangles.size());
-    for (const Triangle& tri : triangles) ids.insert(ids.end(), tri.begin(), tri.end());
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    auto rank = [&](PointId v) {
-      return static_cast<PointId>(std::lower_bound(ids.begin(), ids.end(), v) - ids.begin());
-    };
-    std::vector<Triangle> dense(triangles.begin(), triangles.end());
-    for (Triangle& tri : dense)
-      for (PointId& v : tri) v = rank(v);
-    std::vector<PointId> pinched = nonManifoldVertices(dense);
-    for (PointId& v : pinched) v = ids[v];
+    const DenseTriangles dense = withDenseIds(triangles);
+    std::vector<PointId> pinched = nonManifoldVertices(dense.triangles);
+    for (PointId& v : pinched) v = dense.ids[v];
     return pinched;
   }
   std::vector<std::uint32_t> start(triangles.empty() ? 1 : std::size_t{maxId} + 2, 0);

@@ -1,5 +1,6 @@
 #include "core/patches/Patch.h"
 
+#include "core/mesh/TriangleSoup.h"
 #include "core/patches/Branching.h"
 #include "core/patches/OneToOne.h"
 #include "core/patches/Pairing.h"
@@ -124,16 +125,9 @@ std::vector<Triangle> finalizeTriangles(const PointCloud& cloud, std::vector<Tri
   // and every triangle whose lowest corner it is, counted over the raw triangles: flat arrays
   // filled in raw order and scanned per corner (a few entries each), where node-based sets over
   // the patch cost an allocation per entry (a third of the patch stage).
-  std::vector<PointId> ids;
-  ids.reserve(3 * raw.size());
-  for (const Triangle& t : raw) ids.insert(ids.end(), t.begin(), t.end());
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  std::vector<Triangle> local(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i)
-    for (int k = 0; k < 3; ++k)
-      local[i][k] =
-          static_cast<PointId>(std::lower_bound(ids.begin(), ids.end(), raw[i][k]) - ids.begin());
+  const DenseTriangles dense = withDenseIds(raw);
+  const std::vector<PointId>& ids = dense.ids;
+  const std::vector<Triangle>& local = dense.triangles;
   std::vector<std::uint32_t> edgeStart(ids.size() + 1, 0), keyStart(ids.size() + 1, 0);
   for (const Triangle& t : local) {
     ++keyStart[std::min({t[0], t[1], t[2]}) + 1];

@@ -1,6 +1,7 @@
 #include "core/patches/TriangleSetCheck.h"
 
 #include "core/mesh/EdgeTable.h"
+#include "core/mesh/TriangleSoup.h"
 #include "core/mesh/Validate.h"
 
 #include <Eigen/Geometry>  // cross
@@ -46,23 +47,16 @@ TriangleSetReport checkTriangles(const PointCloud& cloud, std::span<const Triang
   // once per patch, so it must stay linear in the patch (up to the sorts).
   TriangleSetReport report;
   report.triangles = triangles.size();
-  std::vector<PointId> used;
-  used.reserve(3 * triangles.size());
   for (const Triangle& t : triangles) {
     const double angle = minAngleDeg(cloud, t);
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || angle <= 0.0)
       ++report.degenerateTriangles;
     else
       report.minAngles.add(angle);
-    used.insert(used.end(), t.begin(), t.end());
   }
-  std::sort(used.begin(), used.end());
-  used.erase(std::unique(used.begin(), used.end()), used.end());
-  std::vector<Triangle> local(triangles.size());
-  for (std::size_t i = 0; i < triangles.size(); ++i)
-    for (int k = 0; k < 3; ++k)
-      local[i][k] = static_cast<PointId>(
-          std::lower_bound(used.begin(), used.end(), triangles[i][k]) - used.begin());
+  const DenseTriangles dense = withDenseIds(triangles);
+  const std::vector<PointId>& used = dense.ids;
+  const std::vector<Triangle>& local = dense.triangles;
 
   const EdgeTable table = buildEdgeTable(local);
   report.duplicateTriangles = countDuplicateTriangles(local, table);

@@ -374,6 +374,10 @@ class Sewer {
   /// The projected area (grid units) of @p tris' wide slice-pair triangles that stand where no
   /// surface is: centroid inside both slices' regions (the bone's inside) or outside both
   /// (empty space). A strip between two contours lies where exactly one slice has bone.
+  /// The area of @p t projected on the slice plane (grid units).
+  double gridArea(const Triangle& t) const {
+    return 0.5 * std::abs(orient(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid));
+  }
   double strayArea(std::span<const Triangle> tris, int k) const;
   /// Whether @p t (slice pair k, k + 1) is a wide triangle that strays (see strayArea).
   bool strays(const Triangle& t, int k) const;
@@ -411,6 +415,12 @@ class Sewer {
   /// @p loop is counter-clockwise in grid coordinates, -1 when clockwise.
   bool keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& hole,
                    const std::vector<std::vector<PointId>>& loops, int sign) const;
+  /// Joins @p other into @p loop at their closest pair of points, walked both ways (a keyhole),
+  /// the way a polygon with holes is made simple. Only a rung (ends on two slices) is a bridge
+  /// when any pair is one: a chord within one slice would be walked twice by one chain. With no
+  /// rung the closest pair is used when @p chordIfNoRung, else nothing is joined (false).
+  bool keyhole(std::vector<PointId>& loop, const std::vector<PointId>& other,
+               bool chordIfNoRung) const;
   /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
   /// crossings and pinched vertices.
   bool repairRound(int round);
@@ -990,8 +1000,7 @@ bool Sewer::strays(const Triangle& t, int k) const {
 double Sewer::strayArea(std::span<const Triangle> tris, int k) const {
   double area = 0.0;
   for (const Triangle& t : tris)
-    if (strays(t, k))
-      area += 0.5 * std::abs(orient(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid));
+    if (strays(t, k)) area += gridArea(t);
   return area;
 }
 
@@ -1429,25 +1438,8 @@ void Sewer::polishStrayFans() {
     const long euler = eulerCharacteristic(old);  // 1 for a disk, 0 for an annulus
     if (!own && !(loop ? euler == 1 : euler == 0)) return false;
     if (!loop && joinTwoLoops)
-      if (const auto loops = boundaryLoops(old); loops && loops->size() == 2) {
-        const std::vector<PointId>&a = (*loops)[0], &b = (*loops)[1];
-        double best = std::numeric_limits<double>::infinity();
-        std::size_t at = 0, from = 0;
-        for (std::size_t i = 0; i < a.size(); ++i)
-          for (std::size_t j = 0; j < b.size(); ++j)
-            if (const double d = distanceMm(cloud_, a[i], b[j]);
-                d < best && cloud_[a[i]].slice != cloud_[b[j]].slice) {
-              best = d;
-              at = i;
-              from = j;
-            }
-        if (std::isfinite(best)) {
-          std::vector<PointId> joined(a.begin(), a.begin() + static_cast<long>(at) + 1);
-          for (std::size_t j = 0; j <= b.size(); ++j) joined.push_back(b[(from + j) % b.size()]);
-          joined.insert(joined.end(), a.begin() + static_cast<long>(at), a.end());
-          loop = std::move(joined);
-        }
-      }
+      if (auto loops = boundaryLoops(old); loops && loops->size() == 2)
+        if (keyhole((*loops)[0], (*loops)[1], false)) loop = std::move((*loops)[0]);
     if (!loop) return false;
     // Every corner of what is taken must be on the loop: the re-fill's triangles are made of the
     // loop's points alone, and a contour point inside the hole would leave the mesh.
@@ -1535,9 +1527,6 @@ void Sewer::polishStrayFans() {
     const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
     return insideSlice(c, j - 1) && insideSlice(c, j) && insideSlice(c, j + 1);
   };
-  auto gridArea = [&](const Triangle& t) {
-    return 0.5 * std::abs(orient(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid));
-  };
   // The fan and what lies round it on its slice pair, when neither its hole nor it with a
   // neighbour has an honest tiling: every triangle of the pair (or flat on one of its slices)
   // whose centroid lies within the fan's extent, as far as they connect to the fan. There the
@@ -1589,9 +1578,9 @@ void Sewer::polishStrayFans() {
     // The walls in the bone within the fan's extent that do not touch it: with them the region
     // may have two boundary loops, joined for the re-fill.
     for (std::size_t t = 0; t < drop.size(); ++t)
-      if (candidate[t] && sliceRange(cloud_, result_.soup.triangles[t]).first ==
-                              sliceRange(cloud_, result_.soup.triangles[t]).second)
-        taken.push_back(t);
+      if (candidate[t])
+        if (const auto [a, b] = sliceRange(cloud_, result_.soup.triangles[t]); a == b)
+          taken.push_back(t);
     return taken;
   };
   for (std::size_t s = 0; s < steps; ++s) {
@@ -1855,6 +1844,38 @@ bool Sewer::keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& 
   return false;
 }
 
+bool Sewer::keyhole(std::vector<PointId>& loop, const std::vector<PointId>& other,
+                    bool chordIfNoRung) const {
+  double best = std::numeric_limits<double>::infinity(), bestChord = best;
+  std::size_t at = 0, from = 0, chordAt = 0, chordFrom = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+    for (std::size_t j = 0; j < other.size(); ++j) {
+      const double d = distanceMm(cloud_, loop[i], other[j]);
+      if (cloud_[loop[i]].slice != cloud_[other[j]].slice) {
+        if (d < best) {
+          best = d;
+          at = i;
+          from = j;
+        }
+      } else if (d < bestChord) {
+        bestChord = d;
+        chordAt = i;
+        chordFrom = j;
+      }
+    }
+  if (!std::isfinite(best)) {
+    if (!chordIfNoRung || !std::isfinite(bestChord)) return false;
+    at = chordAt;
+    from = chordFrom;
+  }
+  std::vector<PointId> inserted;
+  for (std::size_t j = 0; j <= other.size(); ++j)
+    inserted.push_back(other[(from + j) % other.size()]);
+  inserted.push_back(loop[at]);
+  loop.insert(loop.begin() + static_cast<long>(at) + 1, inserted.begin(), inserted.end());
+  return true;
+}
+
 void Sewer::dropTriangles(const std::vector<char>& drop, bool inGuard) {
   TriangleSoup kept;
   std::size_t at = 0;
@@ -1957,28 +1978,6 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
   // a keyhole (a bridge walked both ways, at the closest pair of points), the way a polygon
   // with holes is made simple; the joined loop is then tiled like any hole, saddles included.
   // Whole contours facing nothing are capped.
-  auto keyhole = [&](std::vector<PointId>& loop, const std::vector<PointId>& contour) {
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t at = 0, from = 0;
-    // The bridge is a rung (its ends on the two slices) where the loop has points on the other
-    // slice: a chord on the contour's own slice would be walked twice by one chain.
-    const int own = cloud_[contour[0]].slice;
-    bool rung = false;
-    for (PointId v : loop) rung = rung || cloud_[v].slice != own;
-    for (std::size_t i = 0; i < loop.size(); ++i)
-      for (std::size_t j = 0; j < contour.size(); ++j)
-        if (const double d = distanceMm(cloud_, loop[i], contour[j]);
-            d < best && (!rung || cloud_[loop[i]].slice != own)) {
-          best = d;
-          at = i;
-          from = j;
-        }
-    std::vector<PointId> inserted;
-    for (std::size_t j = 0; j <= contour.size(); ++j)
-      inserted.push_back(contour[(from + j) % contour.size()]);
-    inserted.push_back(loop[at]);
-    loop.insert(loop.begin() + static_cast<long>(at) + 1, inserted.begin(), inserted.end());
-  };
   auto sliceOf = [&](const std::vector<PointId>& loop) { return cloud_[loop[0]].slice; };
   // A whole contour over which the other slice has no bone ends the stack there: it is capped.
   // Tested against the other slice's contours, not against the holes: a hole's loop mixes both
@@ -2021,7 +2020,7 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
           (!facesOnly(whole[a], whole[b]) || !facesOnly(whole[b], whole[a])))
         continue;
       std::vector<PointId> loop = whole[b];
-      keyhole(loop, whole[a]);
+      keyhole(loop, whole[a], true);
       open.push_back(std::move(loop));
       joined[a] = joined[b] = 1;
     }
@@ -2035,7 +2034,7 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
     for (std::size_t w = 0; w < whole.size() && !changed; ++w) {
       for (std::vector<PointId>& loop : open)
         if (overlap(cloud_, whole[w], loop)) {
-          keyhole(loop, whole[w]);
+          keyhole(loop, whole[w], true);
           whole.erase(whole.begin() + static_cast<long>(w));
           changed = true;
           break;
@@ -2044,7 +2043,7 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
       for (std::size_t u = 0; u < whole.size(); ++u)
         if (sliceOf(whole[u]) != sliceOf(whole[w]) && overlap(cloud_, whole[w], whole[u])) {
           std::vector<PointId> loop = whole[u];
-          keyhole(loop, whole[w]);
+          keyhole(loop, whole[w], true);
           open.push_back(std::move(loop));
           whole.erase(whole.begin() + static_cast<long>(std::max(u, w)));
           whole.erase(whole.begin() + static_cast<long>(std::min(u, w)));
