@@ -26,8 +26,8 @@ struct McMeasures {
   std::size_t triangles = 0;
   double volumeMm3 = 0;  ///< enclosed by the MC surface (outward normals, positive)
   /// The mask's voxels times a voxel's volume: a third reference beside ours and MC's. On pieces
-  /// a few voxels thin the two surfaces part from it in opposite ways (MC pinches where a
-  /// slice's voxels move sideways to the next; straight rulings do not).
+  /// a few voxels thin the two surfaces part from it in opposite ways (MC keeps voxels apart
+  /// where they touch only at an edge or a corner; our contours and rulings join them).
   double voxelVolumeMm3 = 0;
   DistanceReport distance;  ///< ours (A) against MC (B), mm
 };

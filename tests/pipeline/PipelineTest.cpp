@@ -253,6 +253,40 @@ TEST(Pipeline, MarchingCubesComparisonCountsTheOuterSolidsVoxels) {
   EXPECT_LT((c.distance.farthestOnB - centre).norm(), 3.0);
 }
 
+/// Our volume and marching cubes' (on the slice-filled mask) for label 1 over @p boxes, each
+/// box's slices [1, 1 + slices).
+std::pair<double, double> volumesOfPrism(const std::vector<Box>& section, int slices) {
+  std::vector<Box> boxes = section;
+  for (Box& b : boxes) b.k0 = 1, b.k1 = 1 + slices;
+  Pipeline p;
+  runOnBoxes(p, {12, 12, slices + 2}, boxes);
+  EXPECT_EQ(p.pieces().size(), 1u);
+  if (p.pieces().size() != 1) return {0, 0};
+  const FragmentMesher& m = *p.pieces().front();
+  EXPECT_TRUE(m.report().valid());
+  const McSurface mc = marchingCubesOfOuterContours(p.mask(0), m.cloud().frame);
+  return {m.report().volumeMm3, signedVolume(mc.positions, mc.triangles)};
+}
+
+TEST(Pipeline, ADiagonalJoinInASliceHoldsHalfAVoxelMoreThanMarchingCubes) {
+  // Two squares of 2 x 2 voxels meeting at one corner, stacked into a prism. Our contours join
+  // diagonal neighbours (8-connected, as the pieces are), so each slice's contour bridges the
+  // corner and bounds half a voxel more than the two squares apart; marching cubes keeps them
+  // apart there. Lengthening the prism by some slices adds to each volume its section's area
+  // times their thickness, so the difference of the two additions is that half voxel per slice.
+  // Thin pieces with many diagonal joins are over marching cubes by this much (docs/method.md).
+  const std::vector<Box> corner = {{2, 4, 2, 4, 0, 0}, {4, 6, 4, 6, 0, 0}};
+  const auto [ours4, mc4] = volumesOfPrism(corner, 4);
+  const auto [ours10, mc10] = volumesOfPrism(corner, 10);
+  EXPECT_NEAR(7.5 * 6, ours10 - ours4, 1e-9) << "two squares of 3.5 mm2 and the bridge's 0.5";
+  EXPECT_NEAR(7.0 * 6, mc10 - mc4, 1e-9) << "the two squares apart";
+  // One square alone: the same section for both.
+  const std::vector<Box> square = {{2, 4, 2, 4, 0, 0}};
+  const auto [oursSquare4, mcSquare4] = volumesOfPrism(square, 4);
+  const auto [oursSquare10, mcSquare10] = volumesOfPrism(square, 10);
+  EXPECT_NEAR(oursSquare10 - oursSquare4, mcSquare10 - mcSquare4, 1e-9);
+}
+
 TEST(Pipeline, ASpurTouchingTheBodyOnTheNextSliceIsOneComponent) {
   // A spur beside a block starts one slice lower than the block's tongue that reaches it: its
   // first contour overlaps its own contour above and, by one voxel, the block's. Paired with its
