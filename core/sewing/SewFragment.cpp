@@ -226,6 +226,9 @@ constexpr std::size_t kCrossTestBudget = 20'000'000;
 /// surface, not a corner's sliver.
 constexpr double kStrayArea = 16.0;
 
+/// The most boundary loops a stray fan's region may have to be re-filled as one hole.
+constexpr std::size_t kJoinedLoops = 4;
+
 // Boxed triangles bucketed on a grid over their xy extent, for the many small queries of one
 // strip tiling: the optimal tiling asks about 2 n m candidates, each against the slab's
 // triangles near the hole, and a ring of two whole contours has hundreds on each side. A short
@@ -1415,7 +1418,7 @@ void Sewer::polishStrayFans() {
   using Measure = std::function<double(std::span<const Triangle>)>;
   auto refill = [&](const std::vector<std::size_t>& taken, std::size_t primary, int k,
                     const std::vector<PointId>* jobLoop, const Measure& measure,
-                    bool joinTwoLoops = false) {
+                    bool joinLoops = false) {
     std::vector<Triangle> old;
     old.reserve(taken.size());
     for (std::size_t t : taken) old.push_back(result_.soup.triangles[t]);
@@ -1426,20 +1429,30 @@ void Sewer::polishStrayFans() {
     // step's boundary is then two loops with no walk of their own, and the job's loop is used
     // when the step's boundary is still exactly it.
     if (!loop && jobLoop && loopRuns(*jobLoop, boundaryHalfEdges(old))) loop = *jobLoop;
-    // A region with two boundary loops (a fan, and apart from it a wall in the bone whose
-    // contour is the fan's true partner) is one hole once the two are joined by their shortest
-    // rung, walked both ways, as a ring's two contours are (planSlab).
-    // What is taken out must have the topology of what goes in, a disk (one loop) or an annulus
-    // (two loops joined): two disks apart replaced by one annulus add a handle to the surface
-    // (002 label 13 went from a sphere to a torus), and a disk put in for a disk with a handle
-    // takes one away (abdomen-ct label 1), changes nothing in the CT asked for. A step's own
-    // hole is the job's, and is taken as it is.
+    // A region with two or more boundary loops (a fan, and apart from it walls in the bone whose
+    // contours are the fan's true partners) is one hole once the others are joined to the first,
+    // each by its shortest rung to the loop so far, walked both ways, as a ring's two contours
+    // are (planSlab). Abdomen-ct label 5's worst fan had three loops (6.24 mm from marching
+    // cubes; 6.00 re-filled).
+    // What is taken out must have the topology of what goes in, a disk with a hole for each loop
+    // past the first (Euler characteristic 2 - loops; a disk or an annulus mostly): two disks
+    // apart replaced by one annulus add a handle to the surface (002 label 13 went from a sphere
+    // to a torus), and a disk put in for a disk with a handle takes one away (abdomen-ct label
+    // 1), changes nothing in the CT asked for. A step's own hole is the job's, and is taken as it
+    // is.
     const bool own = taken.size() == result_.steps[primary].end - result_.steps[primary].begin;
     const long euler = eulerCharacteristic(old);  // 1 for a disk, 0 for an annulus
-    if (!own && !(loop ? euler == 1 : euler == 0)) return false;
-    if (!loop && joinTwoLoops)
-      if (auto loops = boundaryLoops(old); loops && loops->size() == 2)
-        if (keyhole((*loops)[0], (*loops)[1], false)) loop = std::move((*loops)[0]);
+    std::optional<std::vector<std::vector<PointId>>> loops;
+    if (!loop && joinLoops) loops = boundaryLoops(old);
+    const long boundaries = loop ? 1 : loops ? static_cast<long>(loops->size()) : 0;
+    if (!own && !(boundaries >= 1 && euler == 2 - boundaries)) return false;
+    if (!loop && loops && loops->size() >= 2 && loops->size() <= kJoinedLoops) {
+      std::vector<PointId> joined = (*loops)[0];
+      bool ok = true;
+      for (std::size_t i = 1; i < loops->size() && ok; ++i)
+        ok = keyhole(joined, (*loops)[i], false);
+      if (ok) loop = std::move(joined);
+    }
     if (!loop) return false;
     // Every corner of what is taken must be on the loop: the re-fill's triangles are made of the
     // loop's points alone, and a contour point inside the hole would leave the mesh.
@@ -1576,7 +1589,7 @@ void Sewer::polishStrayFans() {
             }
     }
     // The walls in the bone within the fan's extent that do not touch it: with them the region
-    // may have two boundary loops, joined for the re-fill.
+    // may have two boundary loops or more, joined for the re-fill.
     for (std::size_t t = 0; t < drop.size(); ++t)
       if (candidate[t])
         if (const auto [a, b] = sliceRange(cloud_, result_.soup.triangles[t]); a == b)

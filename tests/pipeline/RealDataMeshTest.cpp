@@ -198,6 +198,16 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
                                          spacing[2] * spacing[2]))
           << "one voxel diagonal";
     }
+    if (m.contours().label == 5 && m.contours().piece == 0) {
+      // Its worst fan (slices 73-74, one point to a chain 15 mm away) stood 6.24 mm from
+      // marching cubes until the polish re-filled regions of three boundary loops (6.00 mm,
+      // 2026-12-20; its Euler characteristic -40 before and after, the CGAL meshcheck agrees).
+      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -40);
+      const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
+      const DistanceReport d = surfaceDistance({positionsOf(m.cloud()), m.sewing().soup.triangles},
+                                               {mc.positions, mc.triangles});
+      EXPECT_LE(d.hausdorffMm, 6.1);
+    }
     closed += r.closed;
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
     single += r.components == 1;
