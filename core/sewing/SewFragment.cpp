@@ -14,6 +14,7 @@
 #include "core/sewing/SlabHoles.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -328,10 +329,26 @@ class BoxGrid {
 struct SewingWork {
   std::size_t tests = 0;
   std::size_t limit = std::numeric_limits<std::size_t>::max();
-  const std::atomic<bool>* cancel = nullptr;
+  const std::atomic<bool>* cancel = nullptr;  ///< the caller's
+  /// The runs in turn publish their count here (at each fill) for a run sewn ahead.
+  std::atomic<std::size_t>* published = nullptr;
+  /// A run sewn ahead (sewFragment's RunAhead): stop when not needed, and when its tests and
+  /// those of the runs in turn (@p inTurn) reach @p total, the whole limit: then the same run
+  /// in turn would have had fewer left, and it is sewn again anyway.
+  const std::atomic<bool>* abandon = nullptr;
+  const std::atomic<std::size_t>* inTurn = nullptr;
+  std::size_t total = std::numeric_limits<std::size_t>::max();
+  mutable bool doomed = false;
+
   bool spent() const { return tests >= limit; }
   void stopIfCancelled() const {
     if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled();
+    if (published) published->store(tests, std::memory_order_relaxed);
+    if (abandon && abandon->load(std::memory_order_relaxed)) throw Cancelled();
+    if (inTurn && tests + inTurn->load(std::memory_order_relaxed) >= total) {
+      doomed = true;
+      throw Cancelled();
+    }
   }
 };
 
@@ -2482,9 +2499,45 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
 
 }  // namespace
 
+namespace {
+
+/// One run of the sewing (a strategy, with or without the seam fallback) and what it cost.
+struct SewingRun {
+  SewingResult result;
+  bool seamFallbackMet = false;
+  std::size_t tests = 0;  ///< exact crossing tests it made
+};
+
+/// A strategy's first run (without the seam fallback) sewn ahead on an idle core, while the runs
+/// before it go on here. It counts its tests on its own, within the budget left when it started;
+/// it is what the same run in turn gives if it made fewer tests than the budget left by then
+/// (the work limit is the only thing a run shares with the runs before it, and only whether it
+/// is spent matters). Abandoned when not needed: it stops at its next fill.
+struct RunAhead {
+  int strategy = -1;
+  SewingWork work;
+  std::atomic<bool> abandon{false};
+  std::atomic<std::size_t> inTurn{0};  ///< the tests of the runs in turn, as they publish them
+  std::optional<SewingRun> run;
+  std::exception_ptr error;
+  tbb::task_group group;
+
+  ~RunAhead() { stop(); }
+  void stop() {
+    if (strategy < 0) return;
+    abandon = true;
+    group.cancel();  // not started yet: never starts
+    group.wait();
+    strategy = -1;
+  }
+};
+
+}  // namespace
+
 SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,
-                         const SewingOptions& options, const std::atomic<bool>* cancel) {
+                         const SewingOptions& options, const std::atomic<bool>* cancel,
+                         bool runAhead) {
   validate(options);
   // The sewing is a chain of local choices (which bridge, which tiling), and a choice that is
   // right on one piece can start a cascade on another. So the strategies run in turn, from the
@@ -2503,22 +2556,73 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
         static_cast<std::size_t>(std::min(
             options.workPerPoint * static_cast<double>(std::max<std::size_t>(cloud.size(), 1000)),
             static_cast<double>(std::numeric_limits<std::size_t>::max() / 2))));
+  auto sewOnce = [&](int s, bool seamFallback, SewingWork& w) {
+    SewingStrategy strategy = sewingStrategy(s);
+    strategy.seamFallback = seamFallback;
+    const std::size_t before = w.tests;
+    Sewer sewer(cloud, tree, options, strategy, w);
+    SewingRun r{sewer.run(patchesPerLeaf), sewer.seamFallbackMet(), 0};
+    r.tests = w.tests - before;
+    r.result.counts.strategy = s;
+    r.result.counts.seamFallback = seamFallback;
+    return r;
+  };
+  // A piece the first run does not close is a hard one (abdomen-ct label 1 runs four): from the
+  // second run on, the next strategy's first run is sewn ahead, a task for a TBB worker with
+  // nothing else to do. One not yet started when it is needed runs here then, and one not needed
+  // never starts or stops at its next fill. A worker knows nothing of the pipeline's threads,
+  // though: while other pieces are sewn the run ahead shares the cores with them. The memory of
+  // a second sewing is spent on the pieces that need several runs only.
+  RunAhead ahead;
+  work.published = &ahead.inTurn;
+  auto sewAhead = [&](int s) {
+    if (!runAhead || ahead.strategy >= 0 || s >= kSewingStrategyCount) return;
+    ahead.strategy = s;
+    ahead.abandon = false;
+    ahead.run.reset();
+    ahead.error = nullptr;
+    ahead.inTurn = work.tests;
+    ahead.work = SewingWork{};
+    ahead.work.limit = work.limit - std::min(work.limit, work.tests);
+    ahead.work.cancel = cancel;
+    ahead.work.abandon = &ahead.abandon;
+    ahead.work.inTurn = &ahead.inTurn;
+    ahead.work.total = work.limit;
+    ahead.group.run([&ahead, &sewOnce, s] {
+      try {
+        ahead.run = sewOnce(s, false, ahead.work);
+      } catch (...) {
+        ahead.error = std::current_exception();
+      }
+    });
+  };
+  auto runInTurn = [&](int s, bool seamFallback) {
+    if (!seamFallback && ahead.strategy == s) {
+      ahead.group.wait();
+      ahead.strategy = -1;
+      if (ahead.error && !ahead.work.doomed) std::rethrow_exception(ahead.error);
+      if (ahead.run && ahead.run->tests < work.limit - std::min(work.limit, work.tests)) {
+        work.tests += ahead.run->tests;
+        return std::move(*ahead.run);
+      }
+      // It reached (or was sure to reach) a limit the same run in turn reaches sooner: sewn
+      // again.
+    }
+    if (runs > 1) sewAhead(s + 1);
+    return sewOnce(s, seamFallback, work);
+  };
   // The first strategy always runs (a limit spent before it would leave no soup at all).
   bool seamFallbackMet = false;
   for (int run = 0; run < 2 * kSewingStrategyCount && (run == 0 || !work.spent()); ++run) {
     const int s = run / 2;
-    SewingStrategy strategy = sewingStrategy(s);
-    strategy.seamFallback = run % 2 == 1;
+    const bool seamFallback = run % 2 == 1;
     // The seam fallback's run repeats the one before it exactly when its fallback met no loop
     // the seam fallback tries.
-    if (strategy.seamFallback && !seamFallbackMet) continue;
+    if (seamFallback && !seamFallbackMet) continue;
     ++runs;
-    Sewer sewer(cloud, tree, options, strategy, work);
-    SewingResult result = sewer.run(patchesPerLeaf);
-    seamFallbackMet = sewer.seamFallbackMet();
-    result.counts.strategy = s;
-    result.counts.seamFallback = strategy.seamFallback;
-    const std::span<const Triangle> tris = result.soup.triangles;
+    SewingRun r = runInTurn(s, seamFallback);
+    seamFallbackMet = r.seamFallbackMet;
+    const std::span<const Triangle> tris = r.result.soup.triangles;
     // In order: open or non-manifold (no solid at all), crossing pairs, then extra components
     // (a piece is one connected solid, so several closed surfaces split it somewhere).
     const EdgeTable table = buildEdgeTable(tris);
@@ -2526,14 +2630,15 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     const std::vector<std::size_t> component = componentLabels(tris.size(), table);
     const Defects defects{
         edges.boundary + edges.nonManifold + countNonManifoldVertices(tris),
-        result.counts.unrepaired,
+        r.result.counts.unrepaired,
         component.empty() ? 0 : *std::max_element(component.begin(), component.end())};
     if (!best || defects < bestDefects) {
-      best = std::move(result);
+      best = std::move(r.result);
       bestDefects = defects;
     }
     if (bestDefects == Defects{0, 0, 0}) break;
   }
+  ahead.stop();
   best->counts.strategiesRun = static_cast<int>(runs);
   best->counts.workLimitReached = work.spent();
   best->counts.crossingTests = work.tests;

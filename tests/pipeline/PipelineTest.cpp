@@ -6,6 +6,8 @@
 #include "core/mesh/SelfIntersection.h"
 #include "core/mesh/Validate.h"
 #include "core/phantom/Phantom.h"
+#include "core/pipeline/StudySource.h"
+#include "core/sewing/SewFragment.h"
 
 #include <gtest/gtest.h>
 
@@ -171,6 +173,27 @@ TEST(Pipeline, OneSliceFragmentsAreReportedNotMeshed) {
   EXPECT_NE(p.problems()[0].message.find("single slice"), std::string::npos)
       << p.problems()[0].message;
   EXPECT_TRUE(p.pieces().front()->report().valid());
+}
+
+TEST(Pipeline, SewingTheNextStrategyAheadGivesWhatSewingInTurnGives) {
+  // The long-bone phantom's shaft is not valid with the first run of the first strategy, so its
+  // second run has the next strategy's first run sewn ahead, then abandoned (the second run is
+  // valid). Sewn one run at a time instead, every piece has the same soup, steps and counts.
+  Pipeline p;
+  p.setStudy(openStudy("phantom:longbone", {}).study);
+  p.run();
+  ASSERT_FALSE(p.pieces().empty());
+  int severalRuns = 0;
+  for (const auto& m : p.pieces()) {
+    const SewingResult inTurn =
+        sewFragment(m->cloud(), m->tree(), m->patches(), p.options().sewing, nullptr, false);
+    EXPECT_EQ(inTurn.soup.triangles, m->sewing().soup.triangles);
+    EXPECT_EQ(inTurn.steps.size(), m->sewing().steps.size());
+    EXPECT_EQ(inTurn.counts.strategiesRun, m->sewing().counts.strategiesRun);
+    EXPECT_EQ(inTurn.counts.crossingTests, m->sewing().counts.crossingTests);
+    severalRuns += m->sewing().counts.strategiesRun > 1;
+  }
+  EXPECT_GT(severalRuns, 0) << "a piece that sews a strategy ahead";
 }
 
 /// A box of voxels [i0, i1) x [j0, j1) x [k0, k1).

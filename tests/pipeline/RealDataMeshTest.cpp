@@ -4,6 +4,7 @@
 #include "core/imaging/ImageIO.h"
 #include "core/mesh/Validate.h"
 #include "core/pipeline/Pipeline.h"
+#include "core/sewing/SewFragment.h"
 #include "tests/tetratree/TreeInvariants.h"
 
 #include <gtest/gtest.h>
@@ -207,6 +208,13 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
       const DistanceReport d = surfaceDistance({positionsOf(m.cloud()), m.sewing().soup.triangles},
                                                {mc.positions, mc.triangles});
       EXPECT_LE(d.hausdorffMm, 6.1);
+      // Its third run, the second strategy's first, was sewn ahead during its second: the same
+      // as sewn in turn.
+      ASSERT_EQ(m.sewing().counts.strategiesRun, 3);
+      const SewingResult inTurn =
+          sewFragment(m.cloud(), m.tree(), m.patches(), pipeline.options().sewing, nullptr, false);
+      EXPECT_EQ(inTurn.soup.triangles, m.sewing().soup.triangles);
+      EXPECT_EQ(inTurn.counts.crossingTests, m.sewing().counts.crossingTests);
     }
     closed += r.closed;
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
