@@ -14,6 +14,7 @@
 #include "core/sewing/SlabHoles.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #include <Eigen/Geometry>
 
@@ -338,17 +339,13 @@ struct SewingWork {
   const std::atomic<bool>* abandon = nullptr;
   const std::atomic<std::size_t>* inTurn = nullptr;
   std::size_t total = std::numeric_limits<std::size_t>::max();
-  mutable bool doomed = false;
 
   bool spent() const { return tests >= limit; }
   void stopIfCancelled() const {
     if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled();
     if (published) published->store(tests, std::memory_order_relaxed);
     if (abandon && abandon->load(std::memory_order_relaxed)) throw Cancelled();
-    if (inTurn && tests + inTurn->load(std::memory_order_relaxed) >= total) {
-      doomed = true;
-      throw Cancelled();
-    }
+    if (inTurn && tests + inTurn->load(std::memory_order_relaxed) >= total) throw Cancelled();
   }
 };
 
@@ -438,9 +435,11 @@ class Sewer {
   /// Joins @p other into @p loop at their closest pair of points, walked both ways (a keyhole),
   /// the way a polygon with holes is made simple. Only a rung (ends on two slices) is a bridge
   /// when any pair is one: a chord within one slice would be walked twice by one chain. With no
-  /// rung the closest pair is used when @p chordIfNoRung, else nothing is joined (false).
-  bool keyhole(std::vector<PointId>& loop, const std::vector<PointId>& other,
-               bool chordIfNoRung) const;
+  /// rung the closest pair is used when @p chordIfNoRung, else nothing is joined (false). With
+  /// @p simplePointsOnly, a point of @p loop walked twice (a bridge's end) is not joined to: on
+  /// which side of the bridge the other loop would go is not one place.
+  bool keyhole(std::vector<PointId>& loop, const std::vector<PointId>& other, bool chordIfNoRung,
+               bool simplePointsOnly = false) const;
   /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
   /// crossings and pinched vertices.
   bool repairRound(int round);
@@ -1446,28 +1445,31 @@ void Sewer::polishStrayFans() {
     // step's boundary is then two loops with no walk of their own, and the job's loop is used
     // when the step's boundary is still exactly it.
     if (!loop && jobLoop && loopRuns(*jobLoop, boundaryHalfEdges(old))) loop = *jobLoop;
-    // A region with two or more boundary loops (a fan, and apart from it walls in the bone whose
+    // A region with two or more boundary loops (a fan, and round it walls in the bone whose
     // contours are the fan's true partners) is one hole once the others are joined to the first,
     // each by its shortest rung to the loop so far, walked both ways, as a ring's two contours
     // are (planSlab). Abdomen-ct label 5's worst fan had three loops (6.24 mm from marching
     // cubes; 6.00 re-filled).
-    // What is taken out must have the topology of what goes in, a disk with a hole for each loop
-    // past the first (Euler characteristic 2 - loops; a disk or an annulus mostly): two disks
-    // apart replaced by one annulus add a handle to the surface (002 label 13 went from a sphere
-    // to a torus), and a disk put in for a disk with a handle takes one away (abdomen-ct label
-    // 1), changes nothing in the CT asked for. A step's own hole is the job's, and is taken as it
-    // is.
+    // What is taken out must have the topology of what goes in, one piece of surface that is a
+    // disk with a hole for each loop past the first (connected, Euler characteristic 2 - loops; a
+    // disk or an annulus mostly), and so must the re-fill: two disks apart replaced by one
+    // annulus add a handle to the surface (002 label 13 went from a sphere to a torus), and a
+    // disk put in for a disk with a handle takes one away (abdomen-ct label 1), changes nothing
+    // in the CT asked for. A step's own hole with one loop is the job's, and is taken as it is.
     const bool own = taken.size() == result_.steps[primary].end - result_.steps[primary].begin;
     const long euler = eulerCharacteristic(old);  // 1 for a disk, 0 for an annulus
     std::optional<std::vector<std::vector<PointId>>> loops;
     if (!loop && joinLoops) loops = boundaryLoops(old);
+    const bool joining = !loop && loops && loops->size() >= 2 && loops->size() <= kJoinedLoops;
     const long boundaries = loop ? 1 : loops ? static_cast<long>(loops->size()) : 0;
-    if (!own && !(boundaries >= 1 && euler == 2 - boundaries)) return false;
-    if (!loop && loops && loops->size() >= 2 && loops->size() <= kJoinedLoops) {
+    if ((!own || joining) && !(boundaries >= 1 && euler == 2 - boundaries)) return false;
+    if (joining) {
+      const std::vector<std::size_t> component = componentLabels(old.size(), buildEdgeTable(old));
+      if (*std::max_element(component.begin(), component.end()) != 0) return false;
       std::vector<PointId> joined = (*loops)[0];
       bool ok = true;
       for (std::size_t i = 1; i < loops->size() && ok; ++i)
-        ok = keyhole(joined, (*loops)[i], false);
+        ok = keyhole(joined, (*loops)[i], false, true);
       if (ok) loop = std::move(joined);
     }
     if (!loop) return false;
@@ -1502,7 +1504,8 @@ void Sewer::polishStrayFans() {
     const bool filled = fillJob(*loop, k, fill, polylines, branched);
     // The re-fill's border must be the loop, less the slits it walks both ways (a joining rung):
     // anything else would change what the rest of the soup is sewn to.
-    if (!filled || 2.0 * measure(fill) >= before || !loopRuns(*loop, boundaryHalfEdges(fill))) {
+    if (!filled || 2.0 * measure(fill) >= before || !loopRuns(*loop, boundaryHalfEdges(fill)) ||
+        (joining && eulerCharacteristic(fill) != euler)) {
       if (filled) guard_.remove(fill);
       guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
       for (auto& [pair, index] : indexBefore) slabIndex_[pair] = std::move(index);
@@ -1605,12 +1608,6 @@ void Sewer::polishStrayFans() {
               stack.push_back(u);
             }
     }
-    // The walls in the bone within the fan's extent that do not touch it: with them the region
-    // may have two boundary loops or more, joined for the re-fill.
-    for (std::size_t t = 0; t < drop.size(); ++t)
-      if (candidate[t])
-        if (const auto [a, b] = sliceRange(cloud_, result_.soup.triangles[t]); a == b)
-          taken.push_back(t);
     return taken;
   };
   for (std::size_t s = 0; s < steps; ++s) {
@@ -1875,10 +1872,18 @@ bool Sewer::keyholeInto(std::vector<PointId>& loop, const std::vector<PointId>& 
 }
 
 bool Sewer::keyhole(std::vector<PointId>& loop, const std::vector<PointId>& other,
-                    bool chordIfNoRung) const {
+                    bool chordIfNoRung, bool simplePointsOnly) const {
   double best = std::numeric_limits<double>::infinity(), bestChord = best;
   std::size_t at = 0, from = 0, chordAt = 0, chordFrom = 0;
-  for (std::size_t i = 0; i < loop.size(); ++i)
+  std::vector<PointId> twice;
+  if (simplePointsOnly) {
+    std::vector<PointId> sorted = loop;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+      if (sorted[i] == sorted[i - 1]) twice.push_back(sorted[i]);
+  }
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    if (std::binary_search(twice.begin(), twice.end(), loop[i])) continue;
     for (std::size_t j = 0; j < other.size(); ++j) {
       const double d = distanceMm(cloud_, loop[i], other[j]);
       if (cloud_[loop[i]].slice != cloud_[other[j]].slice) {
@@ -1893,6 +1898,7 @@ bool Sewer::keyhole(std::vector<PointId>& loop, const std::vector<PointId>& othe
         chordFrom = j;
       }
     }
+  }
   if (!std::isfinite(best)) {
     if (!chordIfNoRung || !std::isfinite(bestChord)) return false;
     at = chordAt;
@@ -2520,14 +2526,25 @@ struct RunAhead {
   std::atomic<std::size_t> inTurn{0};  ///< the tests of the runs in turn, as they publish them
   std::optional<SewingRun> run;
   std::exception_ptr error;
+  /// An arena of its own: a thread waiting in another piece's parallel loop (the pieces share
+  /// the default arena) never takes the run ahead up and stalls its own piece for a whole run.
+  tbb::task_arena arena;
   tbb::task_group group;
 
   ~RunAhead() { stop(); }
+  template <typename Task>
+  void start(Task&& task) {
+    arena.execute([&] { group.run(std::forward<Task>(task)); });
+  }
+  /// Until the run ahead is done; run here when no worker took it up.
+  void wait() {
+    arena.execute([&] { group.wait(); });
+  }
   void stop() {
     if (strategy < 0) return;
     abandon = true;
     group.cancel();  // not started yet: never starts
-    group.wait();
+    wait();
     strategy = -1;
   }
 };
@@ -2588,7 +2605,7 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     ahead.work.abandon = &ahead.abandon;
     ahead.work.inTurn = &ahead.inTurn;
     ahead.work.total = work.limit;
-    ahead.group.run([&ahead, &sewOnce, s] {
+    ahead.start([&ahead, &sewOnce, s] {
       try {
         ahead.run = sewOnce(s, false, ahead.work);
       } catch (...) {
@@ -2598,9 +2615,12 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
   };
   auto runInTurn = [&](int s, bool seamFallback) {
     if (!seamFallback && ahead.strategy == s) {
-      ahead.group.wait();
+      ahead.wait();
       ahead.strategy = -1;
-      if (ahead.error && !ahead.work.doomed) std::rethrow_exception(ahead.error);
+      // The caller's cancel stops here; anything else that stopped the run ahead (the limit it
+      // was sure to reach, memory for a second sewing at once) leaves the run to be sewn in
+      // turn, which meets the same error if it is one.
+      if (ahead.error && cancel && cancel->load()) std::rethrow_exception(ahead.error);
       if (ahead.run && ahead.run->tests < work.limit - std::min(work.limit, work.tests)) {
         work.tests += ahead.run->tests;
         return std::move(*ahead.run);

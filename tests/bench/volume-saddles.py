@@ -43,7 +43,9 @@ def read_metaimage(path):
     if header.get("CompressedData") == "True":
         data = zlib.decompress(data)
     size = [int(v) for v in header["DimSize"].split()]
-    voxels = np.frombuffer(data, TYPES[header["ElementType"]]).reshape(size[::-1])
+    kind = np.dtype(TYPES[header["ElementType"]])
+    kind = kind.newbyteorder(">" if header.get("BinaryDataByteOrderMSB") == "True" else "<")
+    voxels = np.frombuffer(data, kind).reshape(size[::-1])
     return voxels, [float(v) for v in header["ElementSpacing"].split()]
 
 
@@ -73,6 +75,9 @@ def main():
         for piece, index in enumerate(np.argsort(-sizes, kind="stable")):
             p = pieces.get((label, piece))
             if p is None or p["volume_mm3"] < min_mm3:
+                continue
+            if np.count_nonzero(sizes == sizes[index]) > 1:
+                print(f"{label:5d} {piece:5d}  another piece of this label has as many voxels: not matched")
                 continue
             mask = components == index + 1
             if int(mask.sum()) != p["voxels"]:

@@ -188,7 +188,10 @@ TEST(Pipeline, SewingTheNextStrategyAheadGivesWhatSewingInTurnGives) {
     const SewingResult inTurn =
         sewFragment(m->cloud(), m->tree(), m->patches(), p.options().sewing, nullptr, false);
     EXPECT_EQ(inTurn.soup.triangles, m->sewing().soup.triangles);
+    EXPECT_EQ(inTurn.soup.step, m->sewing().soup.step);
     EXPECT_EQ(inTurn.steps.size(), m->sewing().steps.size());
+    EXPECT_EQ(inTurn.counts.strategy, m->sewing().counts.strategy);
+    EXPECT_EQ(inTurn.counts.seamFallback, m->sewing().counts.seamFallback);
     EXPECT_EQ(inTurn.counts.strategiesRun, m->sewing().counts.strategiesRun);
     EXPECT_EQ(inTurn.counts.crossingTests, m->sewing().counts.crossingTests);
     severalRuns += m->sewing().counts.strategiesRun > 1;

@@ -186,7 +186,8 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     EXPECT_EQ(m.sewing().counts.unrepaired, 0u);
     if (m.contours().label == 1 && m.contours().piece == 0) {
       // Its fans stood up to 5.94 mm from marching cubes until the stray-fan polish re-filled
-      // them with their neighbours and the walls in the bone round them (4.91 mm, 2026-12-20):
+      // them with their neighbours and the walls in the bone round them (4.91 mm, 2026-12-20;
+      // 4.92 with regions of three and four loops):
       // within the voxel diagonal (5.20 mm), as issue 5 asks of every piece. Re-filled without
       // changing its topology: its Euler characteristic was -66 before and is still (the CGAL
       // meshcheck agrees); a re-fill that took a handle away made it -64.
@@ -210,11 +211,14 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
       EXPECT_LE(d.hausdorffMm, 6.1);
       // Its third run, the second strategy's first, was sewn ahead during its second: the same
       // as sewn in turn.
-      ASSERT_EQ(m.sewing().counts.strategiesRun, 3);
+      EXPECT_EQ(m.sewing().counts.strategiesRun, 3);
       const SewingResult inTurn =
           sewFragment(m.cloud(), m.tree(), m.patches(), pipeline.options().sewing, nullptr, false);
       EXPECT_EQ(inTurn.soup.triangles, m.sewing().soup.triangles);
+      EXPECT_EQ(inTurn.soup.step, m.sewing().soup.step);
+      EXPECT_EQ(inTurn.steps.size(), m.sewing().steps.size());
       EXPECT_EQ(inTurn.counts.crossingTests, m.sewing().counts.crossingTests);
+      EXPECT_EQ(inTurn.counts.strategy, m.sewing().counts.strategy);
     }
     closed += r.closed;
     valid += r.closed && r.manifold && r.outward && r.selfIntersections == 0;
