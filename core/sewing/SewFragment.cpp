@@ -2514,11 +2514,12 @@ struct SewingRun {
   std::size_t tests = 0;  ///< exact crossing tests it made
 };
 
-/// A strategy's first run (without the seam fallback) sewn ahead on an idle core, while the runs
+/// A strategy's first run (without the seam fallback) sewn ahead by a TBB worker, while the runs
 /// before it go on here. It counts its tests on its own, within the budget left when it started;
 /// it is what the same run in turn gives if it made fewer tests than the budget left by then
 /// (the work limit is the only thing a run shares with the runs before it, and only whether it
-/// is spent matters). Abandoned when not needed: it stops at its next fill.
+/// is spent matters). Abandoned when not needed, or once its tests and those of the runs in
+/// turn reach the whole limit: it stops at its next fill.
 struct RunAhead {
   int strategy = -1;
   SewingWork work;

@@ -90,8 +90,9 @@ constexpr SewingStrategy sewingStrategy(int index) {
 /// @throws InputError for invalid options, a leaf id that is not a leaf of @p tree, or a patch
 ///         id outside @p cloud
 /// @param[in] runAhead        on a piece whose first run is not valid, sew the next strategy's
-///                            first run on an idle core meanwhile; the result is the same
-///                            either way (false: one run at a time, for the tests that say so)
+///                            first run meanwhile, a task for a TBB worker in an arena of its
+///                            own; the result is the same either way (false: one run at a
+///                            time, for the tests that say so)
 /// @throws Cancelled when @p cancel became true
 SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,
