@@ -1,5 +1,5 @@
 fragmesh_add_library(mesh
-  SOURCES Predicates.cpp TriangleIntersection.cpp SelfIntersection.cpp EdgeTable.cpp
+  SOURCES Predicates.cpp TriangleIntersection.cpp SelfIntersection.cpp CrossingMemo.cpp EdgeTable.cpp
           Validate.cpp MeshConversion.cpp TriangleTree.cpp Distance.cpp Export.cpp
   LINKS fragmesh::geometry OpenMeshCore TBB::tbb)
 # The expansion arithmetic of the exact predicates relies on every sum and product being rounded

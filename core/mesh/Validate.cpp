@@ -337,7 +337,7 @@ std::size_t countCoincidentVertices(std::span<const Vec3> positions,
 }
 
 MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
-                    const ValidateOptions& options) {
+                    const ValidateOptions& options, CrossingMemo* crossings) {
   MeshReport r;
   r.triangles = soup.triangles.size();
   r.vertices = usedVertexCount(soup.triangles);
@@ -361,9 +361,12 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
 
   // The crossing search (the costliest check) as a task beside the rest, which it shares no
   // state with.
-  tbb::task_group crossings;
+  tbb::task_group search;
   if (options.selfIntersections) {
-    crossings.run([&] { r.selfIntersections = countSelfIntersections(positions, inRange); });
+    search.run([&] {
+      r.selfIntersections = crossings ? crossings->update(positions, inRange).size()
+                                      : countSelfIntersections(positions, inRange);
+    });
     r.selfIntersectionsChecked = true;
   }
   const EdgeTable table = buildEdgeTable(soup.triangles);
@@ -381,7 +384,7 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
   r.volumeMm3 = signedVolume(positions, inRange);
   r.areaMm2 = surfaceArea(positions, inRange);
   r.coincidentVertices = countCoincidentVertices(positions, inRange);
-  crossings.wait();
+  search.wait();
   r.closed = r.triangles > 0 && r.boundaryEdges == 0;
   r.manifold = r.nonManifoldEdges == 0 && r.nonManifoldVertices == 0;
   r.outward = r.closed && r.manifold && r.inconsistentEdges == 0 && r.invertedComponents == 0 &&
@@ -390,8 +393,8 @@ MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
 }
 
 MeshReport validate(const PointCloud& cloud, const TriangleSoup& soup,
-                    const ValidateOptions& options) {
-  return validate(positionsOf(cloud), soup, options);
+                    const ValidateOptions& options, CrossingMemo* crossings) {
+  return validate(positionsOf(cloud), soup, options, crossings);
 }
 
 MeshReport validate(const PointCloud& cloud, const TriMesh& mesh, const ValidateOptions& options) {

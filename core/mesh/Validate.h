@@ -8,6 +8,7 @@
 /// Surfaces are given as a TriangleSoup over a vertex array (`positions`, mm): a PointCloud's
 /// points, or any std::vector<Vec3>. Preconditions of every function: each triangle index is
 /// < positions.size() (validate() checks this first and reports out-of-range ids instead).
+#include "core/mesh/CrossingMemo.h"
 #include "core/mesh/EdgeTable.h"
 #include "core/mesh/MeshTypes.h"
 #include "core/mesh/TriangleSoup.h"
@@ -136,12 +137,14 @@ struct MeshReport {
 
 /// Validates a soup over a plain vertex array; verticesOffContours counts indices out of range
 /// (those triangles are left out of the geometric measures).
+/// @p crossings, when given, answers the crossing search from the pairs it holds (the answer
+/// is the same, CrossingMemo.h) and becomes the memo of this soup.
 MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
-                    const ValidateOptions& options = {});
+                    const ValidateOptions& options = {}, CrossingMemo* crossings = nullptr);
 
 /// Validates the engine's soup over the points of @p cloud.
 MeshReport validate(const PointCloud& cloud, const TriangleSoup& soup,
-                    const ValidateOptions& options = {});
+                    const ValidateOptions& options = {}, CrossingMemo* crossings = nullptr);
 
 /// Validates an OpenMesh mesh built by toOpenMesh() (and perhaps changed since): geometry from
 /// the mesh's own positions, vertices off contours checked against @p cloud.

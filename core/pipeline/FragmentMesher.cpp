@@ -113,11 +113,15 @@ void FragmentMesher::buildPatches(const PipelineOptions& options) {
 }
 
 void FragmentMesher::sew(const PipelineOptions& options) {
-  sewing_ = sewFragment(cloud_, tree_, patches_, options.sewing, cancel_);
+  sewing_ = sewFragment(cloud_, tree_, patches_, options.sewing, cancel_, true, &crossings_);
 }
 
 void FragmentMesher::validateMesh(const PipelineOptions& options) {
-  report_ = validate(cloud_, sewing_.soup, options.validation);
+  // The sewing's memo is of a soup closer to this one than the last validated (the repair and
+  // the polish change a few triangles of it); taken, the sewing's result does not keep a copy.
+  if (!sewing_.crossingMemo.empty()) crossings_ = std::move(sewing_.crossingMemo);
+  sewing_.crossingMemo = {};
+  report_ = validate(cloud_, sewing_.soup, options.validation, &crossings_);
 }
 
 }  // namespace fm

@@ -62,6 +62,10 @@ class FragmentMesher {
   PatchStats patchStats_;
   SewingResult sewing_;
   MeshReport report_;
+  /// The crossing pairs of the last soup validated (or sewn): a re-sew or a re-patch keeps
+  /// nearly every triangle, and both the repair's search and the validation's test only the
+  /// pairs with a new one.
+  CrossingMemo crossings_;
   double clusterDistanceMm_ = 0;
   std::size_t absorbedRuns_ = 0;
   const std::atomic<bool>* cancel_ = nullptr;  ///< update()'s, for the sewing (it checks it too)

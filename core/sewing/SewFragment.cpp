@@ -351,14 +351,17 @@ struct SewingWork {
 
 class Sewer {
  public:
+  /// @p known, when given, is the memo of an earlier soup over the same points (the last one
+  /// validated): the repair's first search takes the pairs it holds from it.
   Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options,
-        SewingStrategy strategy, SewingWork& work)
+        SewingStrategy strategy, SewingWork& work, const CrossingMemo* known)
       : cloud_(cloud),
         tree_(tree),
         options_(options),
         positions_(positionsOf(cloud)),
         strategy_(strategy),
-        work_(work) {}
+        work_(work),
+        known_(known) {}
 
   SewingResult run(const std::vector<LeafPatches>& patchesPerLeaf);
   /// Whether the fallback met a loop the seam fallback would try (SewingStrategy::seamFallback).
@@ -556,6 +559,8 @@ class Sewer {
   /// Soup triangles before this index are free of crossings among themselves (the repair's
   /// last detection saw them all and took out every one involved in a crossing).
   std::size_t freshFrom_ = 0;
+  const CrossingMemo* known_ = nullptr;
+  CrossingMemo searched_;  ///< the memo of the soup the repair searched whole (its first round)
   /// Crossings of a candidate triangle with the soup, counted once per top-level fill (the soup
   /// does not change during one; fillHole clears this on entry at depth 0).
   struct TriangleHash {
@@ -2211,7 +2216,17 @@ bool Sewer::repairRound(int round) {
   std::size_t defects = 0;
   std::set<int> flatSteps;
   // Triangles before freshFrom_ survived the last round, which found every crossing among them.
-  for (const auto& [a, b] : selfIntersectingPairs(positions_, tris, freshFrom_)) {
+  // The first round searches the whole soup, the pairs the last validated soup's memo holds
+  // taken from it (a re-sew keeps nearly every triangle), and keeps this soup's memo for the
+  // validation, which then tests only what the rounds and the polish change.
+  CrossingMemo::Pairs found;
+  if (freshFrom_ == 0) {
+    found = known_ ? known_->pairs(positions_, tris) : selfIntersectingPairs(positions_, tris);
+    searched_ = CrossingMemo::of(positions_, tris, found);
+  } else {
+    found = selfIntersectingPairs(positions_, tris, freshFrom_);
+  }
+  for (const auto& [a, b] : found) {
     ++defects;
     const bool flatA = slices[a].first == slices[a].second;
     const bool flatB = slices[b].first == slices[b].second;
@@ -2500,6 +2515,7 @@ SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
 
   if (isMirrored(cloud_.frame))
     for (Triangle& t : result_.soup.triangles) t = flipped(t);
+  result_.crossingMemo = std::move(searched_);
   return std::move(result_);
 }
 
@@ -2555,7 +2571,7 @@ struct RunAhead {
 SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,
                          const SewingOptions& options, const std::atomic<bool>* cancel,
-                         bool runAhead) {
+                         bool runAhead, const CrossingMemo* known) {
   validate(options);
   // The sewing is a chain of local choices (which bridge, which tiling), and a choice that is
   // right on one piece can start a cascade on another. So the strategies run in turn, from the
@@ -2578,7 +2594,7 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     SewingStrategy strategy = sewingStrategy(s);
     strategy.seamFallback = seamFallback;
     const std::size_t before = w.tests;
-    Sewer sewer(cloud, tree, options, strategy, w);
+    Sewer sewer(cloud, tree, options, strategy, w, known);
     SewingRun r{sewer.run(patchesPerLeaf), sewer.seamFallbackMet(), 0};
     r.tests = w.tests - before;
     r.result.counts.strategy = s;

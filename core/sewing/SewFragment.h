@@ -93,10 +93,15 @@ constexpr SewingStrategy sewingStrategy(int index) {
 ///                            first run meanwhile, a task for a TBB worker in an arena of its
 ///                            own; the result is the same either way (false: one run at a
 ///                            time, for the tests that say so)
+/// @param[in] known           the crossing memo of an earlier soup over @p cloud (the last one
+///                            validated), or none: the repair's search of the whole soup takes
+///                            the pairs it holds from it (same answer, less work); the result's
+///                            crossingMemo is the memo of the soup it searched
 /// @throws Cancelled when @p cancel became true
 SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,
                          const SewingOptions& options = {},
-                         const std::atomic<bool>* cancel = nullptr, bool runAhead = true);
+                         const std::atomic<bool>* cancel = nullptr, bool runAhead = true,
+                         const CrossingMemo* known = nullptr);
 
 }  // namespace fm

@@ -4,6 +4,7 @@
 /// The log replays: applying the steps in order (each appends soup.triangles[begin, end))
 /// reproduces the soup, undoing them in reverse empties it. The viewer animates it; reports
 /// count it.
+#include "core/mesh/CrossingMemo.h"
 #include "core/mesh/TriangleSoup.h"
 #include "core/tetratree/TetraTree.h"
 
@@ -93,6 +94,10 @@ struct SewingResult {
   std::vector<SewStep> steps;
   SewingCounts counts;
   std::vector<NodeId> patchLeaf;  ///< the leaf each patch came from, by patch index
+  /// The crossing pairs of the soup the repair first searched whole (the sewn soup before the
+  /// repair and the polish changed a few of its triangles), for the validation's search of the
+  /// final soup; empty when the repair did not search.
+  CrossingMemo crossingMemo;
 };
 
 }  // namespace fm

@@ -123,6 +123,29 @@ TEST(Pipeline, AChangedOptionRerunsOnlyTheStagesAfterIt) {
   EXPECT_EQ(runsOf(p, Stage::Tree), 1u) << "a fresh mesher per piece";
 }
 
+// A re-run keeps the crossing pairs of the last soup validated (CrossingMemo.h), for the
+// repair's search and the validation's: the soup and the report are what a fresh sewing and a
+// fresh validation give.
+TEST(Pipeline, ARerunTakingCrossingsFromTheLastSoupGivesWhatAFreshOneGives) {
+  Pipeline p;
+  p.setStudy(patellaStudy());
+  p.run();
+  for (double gap : {5.0, 1.0}) {
+    PipelineOptions o = p.options();
+    o.sewing.maxGapMm = gap;
+    o.patches.finishFactor += 0.5;
+    p.setOptions(o);
+    p.run();
+    const FragmentMesher& m = *p.pieces().front();
+    const SewingResult fresh = sewFragment(m.cloud(), m.tree(), m.patches(), o.sewing);
+    EXPECT_EQ(fresh.soup.triangles, m.sewing().soup.triangles) << "gap " << gap;
+    EXPECT_EQ(fresh.counts.crossingTests, m.sewing().counts.crossingTests);
+    const MeshReport r = validate(m.cloud(), m.sewing().soup, o.validation);
+    EXPECT_EQ(r.selfIntersections, m.report().selfIntersections);
+    EXPECT_EQ(r.valid(), m.report().valid());
+  }
+}
+
 TEST(Pipeline, GivenLabelsSkipSegmentation) {
   PhantomOptions o;
   o.size = {80, 80, 40};

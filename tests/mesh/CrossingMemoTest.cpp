@@ -1,0 +1,139 @@
+#include "core/mesh/CrossingMemo.h"
+
+#include "core/mesh/SelfIntersection.h"
+#include "tests/mesh/MeshFixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+namespace fm {
+namespace {
+
+// Triangles with corners on a 4x4x4 integer grid: they touch, share corners and cross one
+// another everywhere, so a memo that carried a wrong pair, or missed one, shows.
+std::vector<Vec3> gridPoints() {
+  std::vector<Vec3> p;
+  for (int z = 0; z < 4; ++z)
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x) p.emplace_back(x, y, z);
+  return p;
+}
+
+std::vector<Triangle> randomTriangles(const std::vector<Vec3>& p, std::size_t n,
+                                      std::mt19937& rng) {
+  std::vector<Triangle> out;
+  while (out.size() < n) {
+    const Triangle t{static_cast<PointId>(rng() % p.size()), static_cast<PointId>(rng() % p.size()),
+                     static_cast<PointId>(rng() % p.size())};
+    if (!isDegenerate(p, t)) out.push_back(t);
+  }
+  return out;
+}
+
+// A soup changed every way a re-sew changes one, and more: a third of the triangles taken out,
+// new ones added, the rest shuffled and their corners rotated or reversed, one that crosses
+// others repeated twice, a degenerate one added.
+std::vector<Triangle> changed(const std::vector<Vec3>& p, std::vector<Triangle> tris,
+                              const std::vector<std::pair<std::size_t, std::size_t>>& crossing,
+                              std::mt19937& rng) {
+  const Triangle crosser = tris[crossing.front().first];
+  std::vector<Triangle> out;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    if (i % 3 == 1) continue;
+    Triangle t = tris[i];
+    if (i % 5 == 0) t = {t[1], t[2], t[0]};
+    if (i % 7 == 0) t = {t[2], t[1], t[0]};
+    out.push_back(t);
+  }
+  for (const Triangle& t : randomTriangles(p, 120, rng)) out.push_back(t);
+  out.push_back(crosser);
+  out.push_back({crosser[2], crosser[0], crosser[1]});
+  out.push_back({0, 1, 2});  // collinear: skipped by the search, as by the memo
+  std::shuffle(out.begin(), out.end(), rng);
+  return out;
+}
+
+TEST(CrossingMemo, AChangedSoupGetsTheFullSearchsPairs) {
+  const std::vector<Vec3> p = gridPoints();
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 5; ++trial) {
+    const std::vector<Triangle> a = randomTriangles(p, 400, rng);
+    const auto pairsA = selfIntersectingPairs(p, a);
+    ASSERT_GT(pairsA.size(), 100u);
+    const CrossingMemo memo = CrossingMemo::of(p, a, pairsA);
+    ASSERT_FALSE(memo.empty());
+    const std::vector<Triangle> b = changed(p, a, pairsA, rng);
+    std::size_t held = 0;
+    const auto pairsB = memo.pairs(p, b, &held);
+    EXPECT_EQ(selfIntersectingPairs(p, b), pairsB) << "trial " << trial;
+    // Most of b came from a: the memo answered for them (the test is not a full search).
+    EXPECT_GT(held, b.size() / 2);
+    EXPECT_LT(held, b.size());
+  }
+}
+
+TEST(CrossingMemo, UpdateFollowsASoupThroughItsChanges) {
+  const std::vector<Vec3> p = gridPoints();
+  std::mt19937 rng(8);
+  std::vector<Triangle> soup = randomTriangles(p, 300, rng);
+  CrossingMemo memo;
+  EXPECT_TRUE(memo.empty());
+  EXPECT_EQ(selfIntersectingPairs(p, soup), memo.update(p, soup));
+  EXPECT_EQ(memo.lastHeld(), 0u) << "an empty memo searches in full";
+  EXPECT_EQ(selfIntersectingPairs(p, soup), memo.update(p, soup));
+  EXPECT_EQ(memo.lastHeld(), soup.size()) << "the same soup: every triangle held";
+  for (int step = 0; step < 4; ++step) {
+    soup = changed(p, soup, selfIntersectingPairs(p, soup), rng);
+    EXPECT_EQ(selfIntersectingPairs(p, soup), memo.update(p, soup)) << "step " << step;
+  }
+}
+
+TEST(CrossingMemo, OtherPositionsAreSearchedInFull) {
+  std::vector<Vec3> p = gridPoints();
+  std::mt19937 rng(13);
+  const std::vector<Triangle> tris = randomTriangles(p, 300, rng);
+  const CrossingMemo memo = CrossingMemo::of(p, tris, selfIntersectingPairs(p, tris));
+  p[21] += Vec3(0.25, 0.5, -0.75);  // one point moved: its triangles cross other ones now
+  std::size_t held = 1;
+  EXPECT_EQ(selfIntersectingPairs(p, tris), memo.pairs(p, tris, &held));
+  EXPECT_EQ(held, 0u);
+  std::vector<Vec3> fewer(p.begin(), p.end() - 1);  // a point less, the triangles still in range
+  std::vector<Triangle> inRange;
+  for (const Triangle& t : tris)
+    if (std::max({t[0], t[1], t[2]}) < fewer.size()) inRange.push_back(t);
+  EXPECT_EQ(selfIntersectingPairs(fewer, inRange), memo.pairs(fewer, inRange, &held));
+  EXPECT_EQ(held, 0u);
+}
+
+TEST(CrossingMemo, IndicesPastItsKeysLeaveItEmpty) {
+  const std::vector<Vec3> p = gridPoints();
+  const std::vector<Triangle> tris = {{0, 1, 5}, {0, 1, PointId{1} << 21}};
+  EXPECT_TRUE(CrossingMemo::of(p, tris, {}).empty());
+}
+
+// Past a few thousand triangles the searches run in parallel, and the memo's lookups too: a
+// sphere of 11 520 triangles, then its north pole pushed through the south pole.
+TEST(CrossingMemo, ALargeSurfaceChangedInOnePlace) {
+  test::Surface s = test::uvSphere(10, 60, 96);
+  CrossingMemo memo;
+  ASSERT_TRUE(memo.update(s.points, s.soup.triangles).empty());
+  s.points[0] = Vec3(0, 0, -12);
+  const auto crossing = selfIntersectingPairs(s.points, s.soup.triangles);
+  ASSERT_GT(crossing.size(), 0u);
+  // New positions: a full search, which the memo then holds.
+  EXPECT_EQ(crossing, memo.update(s.points, s.soup.triangles));
+  EXPECT_EQ(memo.lastHeld(), 0u);
+  // The pole's fan taken out: the memo answers for the rest, and drops the fan's pairs.
+  std::vector<Triangle> withoutFan;
+  for (const Triangle& t : s.soup.triangles)
+    if (t[0] != 0 && t[1] != 0 && t[2] != 0) withoutFan.push_back(t);
+  ASSERT_LT(withoutFan.size(), s.soup.triangles.size());
+  EXPECT_EQ(selfIntersectingPairs(s.points, withoutFan), memo.update(s.points, withoutFan));
+  EXPECT_EQ(memo.lastHeld(), withoutFan.size());
+}
+
+}  // namespace
+}  // namespace fm
