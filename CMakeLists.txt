@@ -40,6 +40,9 @@ find_package(nlohmann_json 3 REQUIRED)
 # oneTBB spreads the independent work within one piece (its cones' patches, its slice pairs, its
 # validators) over the cores; its work stealing shares them with pieces meshed in parallel.
 find_package(TBB REQUIRED)
+# Header-only: boost::container::small_vector keeps the sewing guard's short per-vertex lists in
+# place instead of a heap block each.
+find_package(Boost 1.74 REQUIRED)
 
 # Where the real CT data of ../shared/data lives; tests that need it skip when it is absent.
 set(FRAGMESH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the real CT test data")

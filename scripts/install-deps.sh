@@ -10,7 +10,7 @@ packages=(
   libinsighttoolkit5-dev libvtk9-dev libopenmesh-dev
   qt6-base-dev libqt6opengl6-dev libgl1-mesa-dri
   # small libraries
-  nlohmann-json3-dev libcli11-dev libnanoflann-dev libtbb-dev zlib1g-dev
+  nlohmann-json3-dev libcli11-dev libnanoflann-dev libtbb-dev zlib1g-dev libboost-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # headless display for the viewer and its tests, screenshots

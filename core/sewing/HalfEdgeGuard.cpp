@@ -18,7 +18,7 @@ bool HalfEdgeGuard::hasTriangle(Triangle s) const {
 
 void HalfEdgeGuard::unlink(PointId a, PointId b) {
   if (a >= vertices_.size()) return;
-  std::vector<PointId>& heads = vertices_[a].heads;
+  auto& heads = vertices_[a].heads;
   if (auto it = std::find(heads.begin(), heads.end(), b); it != heads.end()) {
     *it = heads.back();
     heads.pop_back();

@@ -9,6 +9,7 @@
 #include "core/mesh/TriangleSoup.h"
 
 #include <algorithm>
+#include <boost/container/small_vector.hpp>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -35,10 +36,12 @@ class HalfEdgeGuard {
  private:
   // Per vertex, the heads of its used half-edges and (for the smallest corner of each accepted
   // triangle) the two others, sorted. Vertex degrees are small, so a scan of one short list
-  // beats hashing every edge; ids are dense (contour point ids), so the lists are indexed.
+  // beats hashing every edge; ids are dense (contour point ids), so the lists are indexed. The
+  // lists hold a usual vertex's entries in place (a contour point has 4-6 neighbours): a
+  // sewing of 100 k points otherwise made and freed half a million small heap blocks.
   struct Vertex {
-    std::vector<PointId> heads;
-    std::vector<std::pair<PointId, PointId>> triangles;
+    boost::container::small_vector<PointId, 6> heads;
+    boost::container::small_vector<std::pair<PointId, PointId>, 3> triangles;
   };
   const Vertex* find(PointId a) const { return a < vertices_.size() ? &vertices_[a] : nullptr; }
   Vertex& at(PointId a);
