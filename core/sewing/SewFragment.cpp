@@ -446,7 +446,9 @@ class Sewer {
   /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
   /// crossings and pinched vertices.
   bool repairRound(int round);
-  std::size_t mergeIslands(const std::vector<std::pair<int, int>>& slices, std::vector<char>& drop,
+  /// @p component: componentLabels() of the soup.
+  std::size_t mergeIslands(const std::vector<std::pair<int, int>>& slices,
+                           const std::vector<std::size_t>& component, std::vector<char>& drop,
                            bool overlaps) const;
   /// Drops the soup triangles flagged in @p drop, keeping the step log a replay of the soup,
   /// from the slab index, and from the guard unless they are out of it already (@p inGuard).
@@ -2105,10 +2107,10 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
 /// W is keyholed in and tiled as a branch. Returns the merges flagged (caps, or with
 /// @p overlaps the overlaps found below when no cap is).
 std::size_t Sewer::mergeIslands(const std::vector<std::pair<int, int>>& slices,
-                                std::vector<char>& drop, bool overlaps) const {
+                                const std::vector<std::size_t>& component, std::vector<char>& drop,
+                                bool overlaps) const {
   const std::vector<Triangle>& tris = result_.soup.triangles;
   if (tris.empty()) return 0;
-  const std::vector<std::size_t> component = componentLabels(tris.size(), buildEdgeTable(tris));
   // Labels are 0 .. components - 1; the largest is the first of the most triangles.
   std::vector<std::size_t> sizes(*std::max_element(component.begin(), component.end()) + 1, 0);
   for (std::size_t c : component) ++sizes[c];
@@ -2219,13 +2221,26 @@ bool Sewer::repairRound(int round) {
   // The first round searches the whole soup, the pairs the last validated soup's memo holds
   // taken from it (a re-sew keeps nearly every triangle), and keeps this soup's memo for the
   // validation, which then tests only what the rounds and the polish change.
+  // The pinched vertices and the components (for the islands below) are found beside it: three
+  // reads of one soup, and the two checks are serial.
+  std::vector<PointId> pinched;
+  std::vector<std::size_t> component;
+  tbb::task_group checks;
+  checks.run([&] { pinched = nonManifoldVertices(tris); });
+  checks.run([&] { component = componentLabels(tris.size(), buildEdgeTable(tris)); });
   CrossingMemo::Pairs found;
-  if (freshFrom_ == 0) {
-    found = known_ ? known_->pairs(positions_, tris) : selfIntersectingPairs(positions_, tris);
-    searched_ = CrossingMemo::of(positions_, tris, found);
-  } else {
-    found = selfIntersectingPairs(positions_, tris, freshFrom_);
+  try {
+    if (freshFrom_ == 0) {
+      found = known_ ? known_->pairs(positions_, tris) : selfIntersectingPairs(positions_, tris);
+      searched_ = CrossingMemo::of(positions_, tris, found);
+    } else {
+      found = selfIntersectingPairs(positions_, tris, freshFrom_);
+    }
+  } catch (...) {
+    checks.wait();
+    throw;
   }
+  checks.wait();
   for (const auto& [a, b] : found) {
     ++defects;
     const bool flatA = slices[a].first == slices[a].second;
@@ -2244,11 +2259,10 @@ bool Sewer::repairRound(int round) {
     for (std::size_t t = result_.steps[static_cast<std::size_t>(step)].begin;
          t < result_.steps[static_cast<std::size_t>(step)].end; ++t)
       if (slices[t].first == slices[t].second) drop[t] = 1;
-  const std::vector<PointId> pinched = nonManifoldVertices(tris);
   defects += pinched.size();
   // The islands' overlap merges only on an otherwise clean soup: amid other repairs an island
   // may be a passing state, and its merge would take out strips the repair needs.
-  const std::size_t merges = mergeIslands(slices, drop, defects == 0);
+  const std::size_t merges = mergeIslands(slices, component, drop, defects == 0);
   if (defects + merges == 0) return true;
   // The least defective soup so far, kept should later rounds do worse: crossings and pinched
   // vertices first (an island is a valid surface, a crossing is not), then islands to merge.
@@ -2661,13 +2675,24 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     seamFallbackMet = r.seamFallbackMet;
     const std::span<const Triangle> tris = r.result.soup.triangles;
     // In order: open or non-manifold (no solid at all), crossing pairs, then extra components
-    // (a piece is one connected solid, so several closed surfaces split it somewhere).
-    const EdgeTable table = buildEdgeTable(tris);
-    const EdgeCounts edges = countEdges(table);
-    const std::vector<std::size_t> component = componentLabels(tris.size(), table);
+    // (a piece is one connected solid, so several closed surfaces split it somewhere). The
+    // pinched vertices are counted beside the edge table and the components.
+    std::size_t pinched = 0;
+    tbb::task_group checks;
+    checks.run([&] { pinched = countNonManifoldVertices(tris); });
+    std::vector<std::size_t> component;
+    EdgeCounts edges;
+    try {
+      const EdgeTable table = buildEdgeTable(tris);
+      edges = countEdges(table);
+      component = componentLabels(tris.size(), table);
+    } catch (...) {
+      checks.wait();
+      throw;
+    }
+    checks.wait();
     const Defects defects{
-        edges.boundary + edges.nonManifold + countNonManifoldVertices(tris),
-        r.result.counts.unrepaired,
+        edges.boundary + edges.nonManifold + pinched, r.result.counts.unrepaired,
         component.empty() ? 0 : *std::max_element(component.begin(), component.end())};
     if (!best || defects < bestDefects) {
       best = std::move(r.result);
