@@ -49,8 +49,8 @@ CrossingMemo::Pairs CrossingMemo::pairs(std::span<const Vec3> positions,
                                         std::span<const Triangle> triangles,
                                         std::size_t* held) const {
   if (held) *held = 0;
-  // Equal values, not bits: -0 and +0 are one coordinate to the exact predicates; a NaN equals
-  // nothing, so a memo over one is never used.
+  // Equal values, not bits: -0 and +0 are one coordinate to the exact predicates. A memo holds
+  // finite positions only (of()), so equal positions are finite too.
   if (!held_ ||
       !std::equal(positions.begin(), positions.end(), positions_.begin(), positions_.end()))
     return selfIntersectingPairs(positions, triangles);
@@ -103,6 +103,10 @@ CrossingMemo::Pairs CrossingMemo::pairs(std::span<const Vec3> positions,
 CrossingMemo CrossingMemo::of(std::span<const Vec3> positions, std::span<const Triangle> triangles,
                               const Pairs& found) {
   CrossingMemo memo;
+  // An infinite corner makes the predicates' answer depend on the order of a pair's corners
+  // (the review found such pairs), so no pair over one is taken as known.
+  if (!std::all_of(positions.begin(), positions.end(), [](const Vec3& p) { return p.allFinite(); }))
+    return memo;
   std::vector<std::uint64_t> keys = keysOf(triangles);
   if (keys.size() != triangles.size()) return memo;
   memo.crossing_.reserve(found.size());

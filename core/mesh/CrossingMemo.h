@@ -15,11 +15,15 @@
 namespace fm {
 
 /// The crossing pairs selfIntersectingPairs() found on one soup, by the triangles' corner sets.
-/// Whether two triangles intersect depends on the positions of their corners alone, not on the
-/// corners' order or on where the triangles sit in a soup; so over positions equal to the
-/// memo's, the pairs of two triangles it holds are known, and a search of another soup tests
-/// only the pairs with a triangle it does not hold. Its answer is the full search's, exactly
-/// (tests/mesh/CrossingMemoTest.cpp compares the two on soups changed every way).
+/// Whether two triangles intersect depends on their corner ids (which corners they share) and
+/// those corners' positions alone, not on the corners' order or on where the triangles sit in a
+/// soup; so over positions equal to the memo's, the pairs of two triangles it holds are known,
+/// and a search of another soup tests only the pairs with a triangle it does not hold. Its
+/// answer is the full search's, exactly (tests/mesh/CrossingMemoTest.cpp compares the two on
+/// soups changed every way). That holds where the exact predicates are exact, for finite
+/// coordinates whose products neither overflow nor underflow (beyond about 1e±100; CT
+/// millimetres are far inside): outside it the full search itself depends on the order of a
+/// pair's corners. A memo is never made over a coordinate that is not finite.
 class CrossingMemo {
  public:
   using Pairs = std::vector<std::pair<std::size_t, std::size_t>>;
@@ -34,7 +38,7 @@ class CrossingMemo {
 
   /// The memo of @p triangles over @p positions, whose crossing pairs are @p found (as
   /// selfIntersectingPairs() gives them, indices into @p triangles). Empty when an index does not
-  /// fit its keys.
+  /// fit its keys or a coordinate is not finite.
   static CrossingMemo of(std::span<const Vec3> positions, std::span<const Triangle> triangles,
                          const Pairs& found);
 

@@ -138,7 +138,8 @@ struct MeshReport {
 /// Validates a soup over a plain vertex array; verticesOffContours counts indices out of range
 /// (those triangles are left out of the geometric measures).
 /// @p crossings, when given, answers the crossing search from the pairs it holds (the answer
-/// is the same, CrossingMemo.h) and becomes the memo of this soup.
+/// is the same, CrossingMemo.h) and becomes the memo of this soup (when the search runs:
+/// ValidateOptions::selfIntersections).
 MeshReport validate(std::span<const Vec3> positions, const TriangleSoup& soup,
                     const ValidateOptions& options = {}, CrossingMemo* crossings = nullptr);
 

@@ -38,6 +38,8 @@ class FragmentMesher {
   const PatchStats& patchStats() const { return patchStats_; }
   const SewingResult& sewing() const { return sewing_; }
   const MeshReport& report() const { return report_; }
+  /// The crossing pairs of the last soup validated (CrossingMemo.h), for the tests.
+  const CrossingMemo& crossings() const { return crossings_; }
   double clusterDistanceMm() const { return clusterDistanceMm_; }
   std::size_t absorbedRuns() const { return absorbedRuns_; }
 

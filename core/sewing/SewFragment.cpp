@@ -352,7 +352,7 @@ struct SewingWork {
 class Sewer {
  public:
   /// @p known, when given, is the memo of an earlier soup over the same points (the last one
-  /// validated): the repair's first search takes the pairs it holds from it.
+  /// sewn or validated): the repair's first search takes the pairs it holds from it.
   Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options,
         SewingStrategy strategy, SewingWork& work, const CrossingMemo* known)
       : cloud_(cloud),
@@ -2218,11 +2218,11 @@ bool Sewer::repairRound(int round) {
   std::size_t defects = 0;
   std::set<int> flatSteps;
   // Triangles before freshFrom_ survived the last round, which found every crossing among them.
-  // The first round searches the whole soup, the pairs the last validated soup's memo holds
-  // taken from it (a re-sew keeps nearly every triangle), and keeps this soup's memo for the
-  // validation, which then tests only what the rounds and the polish change.
-  // The pinched vertices and the components (for the islands below) are found beside it: three
-  // reads of one soup, and the two checks are serial.
+  // The first round searches the whole soup, the pairs the memo of the last soup sewn or
+  // validated holds taken from it (a re-sew keeps nearly every triangle), and keeps this soup's
+  // memo for the validation, which then tests only what the rounds and the polish change. The
+  // pinched vertices and the components (for the islands below) are found beside it: three reads of
+  // one soup, and the two checks are serial.
   std::vector<PointId> pinched;
   std::vector<std::size_t> component;
   tbb::task_group checks;

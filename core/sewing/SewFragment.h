@@ -94,9 +94,9 @@ constexpr SewingStrategy sewingStrategy(int index) {
 ///                            own; the result is the same either way (false: one run at a
 ///                            time, for the tests that say so)
 /// @param[in] known           the crossing memo of an earlier soup over @p cloud (the last one
-///                            validated), or none: the repair's search of the whole soup takes
-///                            the pairs it holds from it (same answer, less work); the result's
-///                            crossingMemo is the memo of the soup it searched
+///                            sewn or validated), or none: the repair's search of the whole soup
+///                            takes the pairs it holds from it (same answer, less work); the
+///                            result's crossingMemo is the memo of the soup it searched
 /// @throws Cancelled when @p cancel became true
 SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,

@@ -96,7 +96,7 @@ struct SewingResult {
   std::vector<NodeId> patchLeaf;  ///< the leaf each patch came from, by patch index
   /// The crossing pairs of the soup the repair first searched whole (the sewn soup before the
   /// repair and the polish changed a few of its triangles), for the validation's search of the
-  /// final soup; empty when the repair did not search.
+  /// final soup; empty when the repair did not search (or CrossingMemo::of() made none).
   CrossingMemo crossingMemo;
 };
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace fm {
@@ -106,6 +107,104 @@ TEST(CrossingMemo, OtherPositionsAreSearchedInFull) {
     if (std::max({t[0], t[1], t[2]}) < fewer.size()) inRange.push_back(t);
   EXPECT_EQ(selfIntersectingPairs(fewer, inRange), memo.pairs(fewer, inRange, &held));
   EXPECT_EQ(held, 0u);
+}
+
+TEST(CrossingMemo, SignedZerosAreOneCoordinateAndInfinitiesMakeNoMemo) {
+  std::vector<Vec3> p = gridPoints();  // coordinates 0..3: many zeros
+  std::mt19937 rng(21);
+  const std::vector<Triangle> tris = randomTriangles(p, 300, rng);
+  CrossingMemo memo;
+  memo.update(p, tris);
+  for (Vec3& x : p)
+    for (int k = 0; k < 3; ++k)
+      if (x[k] == 0.0) x[k] = -0.0;
+  EXPECT_EQ(selfIntersectingPairs(p, tris), memo.update(p, tris));
+  EXPECT_EQ(memo.lastHeld(), tris.size()) << "-0 and +0 are the same positions";
+  // An infinite corner: the predicates' answer may depend on a pair's corner order there, so
+  // no memo is made over it and every call searches in full.
+  p[5].y() = HUGE_VAL;
+  EXPECT_TRUE(CrossingMemo::of(p, tris, selfIntersectingPairs(p, tris)).empty());
+  EXPECT_EQ(selfIntersectingPairs(p, tris), memo.update(p, tris));
+  EXPECT_TRUE(memo.empty());
+  EXPECT_EQ(selfIntersectingPairs(p, tris), memo.update(p, tris));
+  EXPECT_EQ(memo.lastHeld(), 0u);
+}
+
+TEST(CrossingMemo, RepeatedCornersAndRepeatedTrianglesInEitherSoup) {
+  const std::vector<Vec3> p = gridPoints();
+  std::mt19937 rng(34);
+  std::vector<Triangle> a = randomTriangles(p, 250, rng);
+  const auto pairsA = selfIntersectingPairs(p, a);
+  ASSERT_FALSE(pairsA.empty());
+  const Triangle crosser = a[pairsA.front().second];
+  a.push_back(crosser);  // the memo's soup holds one corner set twice, and a repeated index
+  a.push_back({crosser[1], crosser[0], crosser[2]});
+  a.push_back({7, 7, 9});
+  const CrossingMemo memo = CrossingMemo::of(p, a, selfIntersectingPairs(p, a));
+  std::vector<Triangle> b(a.begin() + 40, a.end());
+  b.push_back({9, 7, 9});
+  b.push_back(crosser);
+  for (const Triangle& t : randomTriangles(p, 30, rng)) b.push_back(t);
+  std::shuffle(b.begin(), b.end(), rng);
+  std::size_t held = 0;
+  EXPECT_EQ(selfIntersectingPairs(p, b), memo.pairs(p, b, &held));
+  EXPECT_GT(held, 200u);
+}
+
+TEST(CrossingMemo, EmptySoups) {
+  const std::vector<Vec3> p = gridPoints();
+  std::mt19937 rng(55);
+  const std::vector<Triangle> tris = randomTriangles(p, 50, rng);
+  const CrossingMemo ofNothing = CrossingMemo::of(p, {}, {});
+  EXPECT_TRUE(ofNothing.pairs(p, {}).empty());
+  EXPECT_EQ(selfIntersectingPairs(p, tris), ofNothing.pairs(p, tris));
+  const CrossingMemo memo = CrossingMemo::of(p, tris, selfIntersectingPairs(p, tris));
+  EXPECT_TRUE(memo.pairs(p, {}).empty());
+}
+
+// Many triangles, a few of them new: the search meets a tree over the new ones with every
+// held triangle's box (the path for a re-sew), and the pairs come from several threads; the
+// memo is asked from four threads at once, as the sewing's run ahead and its caller do.
+TEST(CrossingMemo, AFewNewTrianglesInALargeCrowdedSoupFromSeveralThreads) {
+  constexpr int kSide = 16;
+  std::vector<Vec3> p;
+  for (int z = 0; z < kSide; ++z)
+    for (int y = 0; y < kSide; ++y)
+      for (int x = 0; x < kSide; ++x) p.emplace_back(x, y, z);
+  auto id = [](int x, int y, int z) { return static_cast<PointId>((z * kSide + y) * kSide + x); };
+  std::mt19937 rng(89);
+  auto cellTriangles = [&](std::size_t n) {
+    std::vector<Triangle> out;
+    while (out.size() < n) {  // corners within one cell of each other: many touch or cross
+      const int x = static_cast<int>(rng() % (kSide - 1)),
+                y = static_cast<int>(rng() % (kSide - 1)),
+                z = static_cast<int>(rng() % (kSide - 1));
+      Triangle t;
+      for (PointId& v : t)
+        v = id(x + static_cast<int>(rng() % 2), y + static_cast<int>(rng() % 2),
+               z + static_cast<int>(rng() % 2));
+      if (!isDegenerate(p, t)) out.push_back(t);
+    }
+    return out;
+  };
+  std::vector<Triangle> soup = cellTriangles(6000);
+  const auto before = selfIntersectingPairs(p, soup);
+  ASSERT_GT(before.size(), 1000u);
+  const CrossingMemo memo = CrossingMemo::of(p, soup, before);
+  const std::vector<Triangle> fresh = cellTriangles(60);
+  for (std::size_t i = 0; i < fresh.size(); ++i) soup[97 * i] = fresh[i];
+  const auto expected = selfIntersectingPairs(p, soup);
+  std::vector<CrossingMemo::Pairs> got(4);
+  std::vector<std::size_t> held(4);
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < got.size(); ++k)
+    threads.emplace_back([&, k] { got[k] = memo.pairs(p, soup, &held[k]); });
+  for (std::thread& t : threads) t.join();
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    EXPECT_EQ(expected, got[k]) << "thread " << k;
+    EXPECT_GT(8 * (soup.size() - held[k]), 0u);
+    EXPECT_LT(8 * (soup.size() - held[k]), soup.size()) << "the few-new path";
+  }
 }
 
 TEST(CrossingMemo, IndicesPastItsKeysLeaveItEmpty) {

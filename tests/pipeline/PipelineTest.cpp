@@ -130,15 +130,21 @@ TEST(Pipeline, ARerunTakingCrossingsFromTheLastSoupGivesWhatAFreshOneGives) {
   Pipeline p;
   p.setStudy(patellaStudy());
   p.run();
-  for (double gap : {5.0, 1.0}) {
+  for (int leafPoints : {60, 30}) {
+    const std::vector<Triangle> was = p.pieces().front()->sewing().soup.triangles;
     PipelineOptions o = p.options();
-    o.sewing.maxGapMm = gap;
-    o.patches.finishFactor += 0.5;
+    o.tree.maxLeafPoints = leafPoints;
+    o.clusterDistanceMm = leafPoints / 20.0;
     p.setOptions(o);
     p.run();
     const FragmentMesher& m = *p.pieces().front();
+    // The soup changed (the sewing's search took what it kept from the last soup's memo), and
+    // the validation took every triangle from the memo the sewing searched (nothing was
+    // repaired or polished on the patella).
+    ASSERT_NE(was, m.sewing().soup.triangles) << "leaf points " << leafPoints;
+    EXPECT_EQ(m.crossings().lastHeld(), m.sewing().soup.size());
     const SewingResult fresh = sewFragment(m.cloud(), m.tree(), m.patches(), o.sewing);
-    EXPECT_EQ(fresh.soup.triangles, m.sewing().soup.triangles) << "gap " << gap;
+    EXPECT_EQ(fresh.soup.triangles, m.sewing().soup.triangles) << "leaf points " << leafPoints;
     EXPECT_EQ(fresh.counts.crossingTests, m.sewing().counts.crossingTests);
     const MeshReport r = validate(m.cloud(), m.sewing().soup, o.validation);
     EXPECT_EQ(r.selfIntersections, m.report().selfIntersections);
