@@ -16,23 +16,9 @@ namespace {
 // Triangles with corners on a 4x4x4 integer grid: they touch, share corners and cross one
 // another everywhere, so a memo that carried a wrong pair, or missed one, shows.
 std::vector<Vec3> gridPoints() {
-  std::vector<Vec3> p;
-  for (int z = 0; z < 4; ++z)
-    for (int y = 0; y < 4; ++y)
-      for (int x = 0; x < 4; ++x) p.emplace_back(x, y, z);
-  return p;
+  return test::gridPoints(4);
 }
-
-std::vector<Triangle> randomTriangles(const std::vector<Vec3>& p, std::size_t n,
-                                      std::mt19937& rng) {
-  std::vector<Triangle> out;
-  while (out.size() < n) {
-    const Triangle t{static_cast<PointId>(rng() % p.size()), static_cast<PointId>(rng() % p.size()),
-                     static_cast<PointId>(rng() % p.size())};
-    if (!isDegenerate(p, t)) out.push_back(t);
-  }
-  return out;
-}
+using test::randomTriangles;
 
 // A soup changed every way a re-sew changes one, and more: a third of the triangles taken out,
 // new ones added, the rest shuffled and their corners rotated or reversed, one that crosses
@@ -167,26 +153,9 @@ TEST(CrossingMemo, EmptySoups) {
 // memo is asked from four threads at once, as the sewing's run ahead and its caller do.
 TEST(CrossingMemo, AFewNewTrianglesInALargeCrowdedSoupFromSeveralThreads) {
   constexpr int kSide = 16;
-  std::vector<Vec3> p;
-  for (int z = 0; z < kSide; ++z)
-    for (int y = 0; y < kSide; ++y)
-      for (int x = 0; x < kSide; ++x) p.emplace_back(x, y, z);
-  auto id = [](int x, int y, int z) { return static_cast<PointId>((z * kSide + y) * kSide + x); };
+  const std::vector<Vec3> p = test::gridPoints(kSide);
   std::mt19937 rng(89);
-  auto cellTriangles = [&](std::size_t n) {
-    std::vector<Triangle> out;
-    while (out.size() < n) {  // corners within one cell of each other: many touch or cross
-      const int x = static_cast<int>(rng() % (kSide - 1)),
-                y = static_cast<int>(rng() % (kSide - 1)),
-                z = static_cast<int>(rng() % (kSide - 1));
-      Triangle t;
-      for (PointId& v : t)
-        v = id(x + static_cast<int>(rng() % 2), y + static_cast<int>(rng() % 2),
-               z + static_cast<int>(rng() % 2));
-      if (!isDegenerate(p, t)) out.push_back(t);
-    }
-    return out;
-  };
+  auto cellTriangles = [&](std::size_t n) { return test::cellTriangles(p, kSide, n, rng); };
   std::vector<Triangle> soup = cellTriangles(6000);
   const auto before = selfIntersectingPairs(p, soup);
   ASSERT_GT(before.size(), 1000u);

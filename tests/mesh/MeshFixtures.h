@@ -1,10 +1,12 @@
 #pragma once
 /// @file MeshFixtures.h
 /// Tiny hand-made surfaces with known counts, volumes and areas, for the mesh tests.
+#include "core/mesh/SelfIntersection.h"
 #include "core/mesh/TriangleSoup.h"
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <vector>
 
 namespace fm::test {
@@ -105,6 +107,47 @@ inline Surface uvSphere(double r, int rings, int sectors) {
     s.soup.add({ring(rings - 1, j), south, ring(rings - 1, j + 1)});
   }
   return s;
+}
+
+/// The points of a side x side x side integer grid, x fastest: index x + side (y + side z).
+inline std::vector<Vec3> gridPoints(int side) {
+  std::vector<Vec3> p;
+  for (int z = 0; z < side; ++z)
+    for (int y = 0; y < side; ++y)
+      for (int x = 0; x < side; ++x) p.emplace_back(x, y, z);
+  return p;
+}
+
+/// @p n random triangles of non-zero area over @p points (on a grid: coplanar, collinear and
+/// touching cases everywhere, which is where a wrong predicate or a missed case shows).
+inline std::vector<Triangle> randomTriangles(const std::vector<Vec3>& points, std::size_t n,
+                                             std::mt19937& rng) {
+  std::vector<Triangle> out;
+  while (out.size() < n) {
+    const Triangle t{static_cast<PointId>(rng() % points.size()),
+                     static_cast<PointId>(rng() % points.size()),
+                     static_cast<PointId>(rng() % points.size())};
+    if (!isDegenerate(points, t)) out.push_back(t);
+  }
+  return out;
+}
+
+/// @p n random triangles of non-zero area over gridPoints(@p side) whose corners lie within one
+/// cell of each other: a crowded soup where many touch or cross.
+inline std::vector<Triangle> cellTriangles(const std::vector<Vec3>& grid, int side, std::size_t n,
+                                           std::mt19937& rng) {
+  auto id = [side](int x, int y, int z) { return static_cast<PointId>((z * side + y) * side + x); };
+  std::vector<Triangle> out;
+  while (out.size() < n) {
+    const int x = static_cast<int>(rng() % (side - 1)), y = static_cast<int>(rng() % (side - 1)),
+              z = static_cast<int>(rng() % (side - 1));
+    Triangle t;
+    for (PointId& v : t)
+      v = id(x + static_cast<int>(rng() % 2), y + static_cast<int>(rng() % 2),
+             z + static_cast<int>(rng() % 2));
+    if (!isDegenerate(grid, t)) out.push_back(t);
+  }
+  return out;
 }
 
 }  // namespace fm::test

@@ -123,30 +123,13 @@ TEST(SelfIntersection, DentedSphereIntersectsItself) {
 namespace fm {
 namespace {
 
-// Triangles with corners on a 3x3x3 integer grid: coplanar, collinear and touching cases
-// everywhere, which is where a wrong predicate or a missed case shows.
-std::vector<Vec3> gridPoints() {
-  std::vector<Vec3> p;
-  for (int z = 0; z < 3; ++z)
-    for (int y = 0; y < 3; ++y)
-      for (int x = 0; x < 3; ++x) p.emplace_back(x, y, z);
-  return p;
-}
-
-std::vector<Triangle> randomTriangles(const std::vector<Vec3>& p, std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::vector<Triangle> out;
-  while (out.size() < n) {
-    const Triangle t{static_cast<PointId>(rng() % p.size()), static_cast<PointId>(rng() % p.size()),
-                     static_cast<PointId>(rng() % p.size())};
-    if (!isDegenerate(p, t)) out.push_back(t);
-  }
-  return out;
-}
+using test::gridPoints;
+using test::randomTriangles;
 
 TEST(SelfIntersection, FromAnIndexFindsThePairsWithANewTriangle) {
-  const std::vector<Vec3> p = gridPoints();
-  const std::vector<Triangle> tris = randomTriangles(p, 400, 5);
+  const std::vector<Vec3> p = gridPoints(3);
+  std::mt19937 rng(5);
+  const std::vector<Triangle> tris = randomTriangles(p, 400, rng);
   const auto all = selfIntersectingPairs(p, tris);
   ASSERT_GT(all.size(), 100u);
   for (std::size_t from : {std::size_t{1}, std::size_t{150}, std::size_t{399}, std::size_t{400}}) {
@@ -158,8 +141,9 @@ TEST(SelfIntersection, FromAnIndexFindsThePairsWithANewTriangle) {
 }
 
 TEST(SelfIntersection, SymmetricAndIndependentOfCornerOrder) {
-  const std::vector<Vec3> p = gridPoints();
-  const std::vector<Triangle> tris = randomTriangles(p, 300, 11);
+  const std::vector<Vec3> p = gridPoints(3);
+  std::mt19937 rng(11);
+  const std::vector<Triangle> tris = randomTriangles(p, 300, rng);
   std::size_t hits = 0, pairs = 0;
   for (std::size_t i = 0; i < tris.size(); ++i) {
     for (std::size_t j = i + 1; j < tris.size(); ++j) {
@@ -182,9 +166,10 @@ TEST(SelfIntersection, SymmetricAndIndependentOfCornerOrder) {
 }
 
 TEST(SelfIntersection, BroadPhaseFindsEveryPair) {
-  std::vector<Vec3> p = gridPoints();
+  std::vector<Vec3> p = gridPoints(3);
   for (Vec3& x : p) x *= 3.7;  // splitting planes no longer fall on the grid
-  const std::vector<Triangle> tris = randomTriangles(p, 200, 5);
+  std::mt19937 rng(5);
+  const std::vector<Triangle> tris = randomTriangles(p, 200, rng);
   std::vector<std::pair<std::size_t, std::size_t>> brute;
   for (std::size_t i = 0; i < tris.size(); ++i) {
     for (std::size_t j = i + 1; j < tris.size(); ++j) {
@@ -201,22 +186,9 @@ TEST(SelfIntersection, BroadPhaseFindsEveryPair) {
 // gathers each thread's pairs: the same pairs as a scan of every pair, whole or from an index.
 TEST(SelfIntersection, ParallelSearchOfALargeSoupFindsEveryPair) {
   constexpr int kSide = 18;
-  std::vector<Vec3> p;
-  for (int z = 0; z < kSide; ++z)
-    for (int y = 0; y < kSide; ++y)
-      for (int x = 0; x < kSide; ++x) p.emplace_back(x, y, z);
-  auto id = [](int x, int y, int z) { return static_cast<PointId>((z * kSide + y) * kSide + x); };
+  const std::vector<Vec3> p = gridPoints(kSide);
   std::mt19937 rng(7);
-  std::vector<Triangle> tris;
-  while (tris.size() < 6000) {  // corners within one cell of each other: many touch or cross
-    const int x = static_cast<int>(rng() % (kSide - 1)), y = static_cast<int>(rng() % (kSide - 1)),
-              z = static_cast<int>(rng() % (kSide - 1));
-    Triangle t;
-    for (PointId& v : t)
-      v = id(x + static_cast<int>(rng() % 2), y + static_cast<int>(rng() % 2),
-             z + static_cast<int>(rng() % 2));
-    if (!isDegenerate(p, t)) tris.push_back(t);
-  }
+  const std::vector<Triangle> tris = test::cellTriangles(p, kSide, 6000, rng);
   auto boxesMeet = [&](const Triangle& a, const Triangle& b) {
     for (int k = 0; k < 3; ++k) {
       const double alo = std::min({p[a[0]][k], p[a[1]][k], p[a[2]][k]});
