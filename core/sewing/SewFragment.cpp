@@ -2228,17 +2228,14 @@ bool Sewer::repairRound(int round) {
   tbb::task_group checks;
   checks.run([&] { pinched = nonManifoldVertices(tris); });
   checks.run([&] { component = componentLabels(tris.size(), buildEdgeTable(tris)); });
+  // (Should the search throw, the group's destructor waits for the checks before the vectors
+  // they fill, declared before it, go.)
   CrossingMemo::Pairs found;
-  try {
-    if (freshFrom_ == 0) {
-      found = known_ ? known_->pairs(positions_, tris) : selfIntersectingPairs(positions_, tris);
-      searched_ = CrossingMemo::of(positions_, tris, found);
-    } else {
-      found = selfIntersectingPairs(positions_, tris, freshFrom_);
-    }
-  } catch (...) {
-    checks.wait();
-    throw;
+  if (freshFrom_ == 0) {
+    found = known_ ? known_->pairs(positions_, tris) : selfIntersectingPairs(positions_, tris);
+    searched_ = CrossingMemo::of(positions_, tris, found);
+  } else {
+    found = selfIntersectingPairs(positions_, tris, freshFrom_);
   }
   checks.wait();
   for (const auto& [a, b] : found) {
@@ -2680,16 +2677,9 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     std::size_t pinched = 0;
     tbb::task_group checks;
     checks.run([&] { pinched = countNonManifoldVertices(tris); });
-    std::vector<std::size_t> component;
-    EdgeCounts edges;
-    try {
-      const EdgeTable table = buildEdgeTable(tris);
-      edges = countEdges(table);
-      component = componentLabels(tris.size(), table);
-    } catch (...) {
-      checks.wait();
-      throw;
-    }
+    const EdgeTable table = buildEdgeTable(tris);
+    const EdgeCounts edges = countEdges(table);
+    const std::vector<std::size_t> component = componentLabels(tris.size(), table);
     checks.wait();
     const Defects defects{
         edges.boundary + edges.nonManifold + pinched, r.result.counts.unrepaired,
