@@ -94,6 +94,7 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
 
 void FragmentMesher::buildPatches(const PipelineOptions& options) {
   patches_.clear();
+  sewingPreparation_.clear();
   patchStats_ = {};
   // Each cluster's patch depends on the cloud and the cluster only: built in parallel, gathered
   // in cluster order, so the result is the same on any number of cores.
@@ -113,7 +114,8 @@ void FragmentMesher::buildPatches(const PipelineOptions& options) {
 }
 
 void FragmentMesher::sew(const PipelineOptions& options) {
-  sewing_ = sewFragment(cloud_, tree_, patches_, options.sewing, cancel_, true, &crossings_);
+  sewing_ = sewFragment(cloud_, tree_, patches_, options.sewing, cancel_, true, &crossings_,
+                        &sewingPreparation_);
 }
 
 void FragmentMesher::validateMesh(const PipelineOptions& options) {

@@ -40,6 +40,8 @@ class FragmentMesher {
   const MeshReport& report() const { return report_; }
   /// The crossing pairs of the last soup validated (CrossingMemo.h), for the tests.
   const CrossingMemo& crossings() const { return crossings_; }
+  /// The patches as the last sewing took them in (SewingPreparation), for the tests.
+  const SewingPreparation& sewingPreparation() const { return sewingPreparation_; }
   double clusterDistanceMm() const { return clusterDistanceMm_; }
   std::size_t absorbedRuns() const { return absorbedRuns_; }
 
@@ -68,6 +70,9 @@ class FragmentMesher {
   /// nearly every triangle, and both the repair's search and the validation's test only the
   /// pairs with a new one.
   CrossingMemo crossings_;
+  /// The patches as the sewing takes them in, kept while they stand: a re-sew after a sewing
+  /// option changed starts from it. Cleared with the patches.
+  SewingPreparation sewingPreparation_;
   double clusterDistanceMm_ = 0;
   std::size_t absorbedRuns_ = 0;
   const std::atomic<bool>* cancel_ = nullptr;  ///< update()'s, for the sewing (it checks it too)

@@ -26,6 +26,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <optional>
 #include <ranges>
@@ -231,6 +232,360 @@ constexpr double kStrayArea = 16.0;
 /// The most boundary loops a stray fan's region may have to be re-filled as one hole.
 constexpr std::size_t kJoinedLoops = 4;
 
+/// A slice's contour edges (first point, second point) by grid row: those of row r, the ones
+/// whose y extent meets [row0 + r, row0 + r + 1), are edges[start[r] .. start[r + 1]).
+/// Coordinates beyond any scan (more rows than edges) make one row of all the edges.
+struct SliceEdges {
+  double row0 = 0;
+  bool oneRow = false;
+  std::vector<std::uint32_t> start;
+  std::vector<std::pair<PointId, PointId>> edges;
+};
+
+}  // namespace
+
+/// What the sewing derives from a piece's cloud and patches before it sews (SewingPreparation):
+/// the same for every sewing option and for every strategy with the same strayPatches.
+struct PreparedPatches {
+  std::vector<Vec3> positions;
+  std::map<int, std::vector<std::uint32_t>> contoursBySlice;
+  std::unordered_map<int, SliceEdges> sliceEdges;  ///< for insideSlice
+  std::vector<NodeId> patchLeaf;                   ///< SewingResult::patchLeaf
+  /// Each patch's triangles in index-space orientation, less those set aside (prunePatches).
+  std::vector<std::vector<Triangle>> patchTriangles;
+  std::size_t prunedTriangles = 0;  ///< SewingCounts::prunedPatchTriangles
+  /// Every slice pair with contours on either side, in slice order, and the holes its patch
+  /// triangles leave (findSlabHoles).
+  std::vector<int> slabs;
+  std::vector<std::vector<SlabHole>> holes;
+  /// What it was made from, in sizes (SewingPreparation: a mismatch is not taken).
+  std::size_t points = 0, patches = 0, triangles = 0;
+};
+
+struct SewingPreparation::Impl {
+  /// Indexed by SewingStrategy::strayPatches; each made once under its own lock, so two runs
+  /// that need the same one wait for one making.
+  std::array<std::mutex, 2> mutex;
+  std::array<std::shared_ptr<const PreparedPatches>, 2> held;
+  std::atomic<std::size_t> made{0};
+};
+
+SewingPreparation::SewingPreparation() : impl_(std::make_unique<Impl>()) {}
+SewingPreparation::~SewingPreparation() = default;
+SewingPreparation::SewingPreparation(SewingPreparation&&) noexcept = default;
+SewingPreparation& SewingPreparation::operator=(SewingPreparation&&) noexcept = default;
+
+void SewingPreparation::clear() {
+  for (std::size_t i = 0; i < impl_->held.size(); ++i) {
+    const std::lock_guard lock(impl_->mutex[i]);
+    impl_->held[i].reset();
+  }
+}
+
+std::size_t SewingPreparation::size() const {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < impl_->held.size(); ++i) {
+    const std::lock_guard lock(impl_->mutex[i]);
+    n += impl_->held[i] != nullptr;
+  }
+  return n;
+}
+
+std::size_t SewingPreparation::made() const {
+  return impl_->made.load();
+}
+
+namespace {
+
+/// Whether @p p (grid coordinates) lies inside the region of @p slice's contours.
+bool insideSlice(const PointCloud& cloud, const PreparedPatches& prep, const Vec2& p, int slice) {
+  // The crossing number over the edges of p's row only: an edge the ray from p crosses spans
+  // p.y (crossesRay), so it is bucketed in that row; the others cross nothing.
+  const auto it = prep.sliceEdges.find(slice);
+  if (it == prep.sliceEdges.end()) return false;
+  const SliceEdges& index = it->second;
+  const double row = index.oneRow ? 0.0 : std::floor(p.y()) - index.row0;
+  if (!(row >= 0 && row < static_cast<double>(index.start.size() - 1))) return false;
+  const auto r = static_cast<std::size_t>(row);
+  bool in = false;
+  for (std::uint32_t e = index.start[r]; e < index.start[r + 1]; ++e)
+    if (crossesRay(cloud[index.edges[e].first].grid, cloud[index.edges[e].second].grid, p))
+      in = !in;
+  return in;
+}
+
+/// Buckets every slice's contour edges by the grid rows they span, for insideSlice.
+void indexSliceEdges(const PointCloud& cloud, PreparedPatches& prep) {
+  for (const auto& [slice, contours] : prep.contoursBySlice) {
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    std::size_t edgeCount = 0;  // a contour has as many edges as points
+    for (std::uint32_t c : contours)
+      for (PointId v = cloud.contourStart[c]; v < cloud.contourStart[c + 1]; ++v, ++edgeCount) {
+        lo = std::min(lo, cloud[v].grid.y());
+        hi = std::max(hi, cloud[v].grid.y());
+      }
+    if (!(lo <= hi)) continue;  // no finite point: inside nothing, as a scan of its edges says
+    SliceEdges& index = prep.sliceEdges[slice];
+    index.row0 = std::floor(lo);
+    index.oneRow = !(std::floor(hi) - index.row0 < static_cast<double>(edgeCount));
+    const std::size_t rows =
+        index.oneRow ? 1 : static_cast<std::size_t>(std::floor(hi) - index.row0) + 1;
+    // Two passes over each contour's edges: count per row, then place.
+    std::vector<std::uint32_t> fill(rows + 1, 0);
+    auto forEachEdge = [&](const auto& use) {
+      for (std::uint32_t c : contours) {
+        const PointId first = cloud.contourStart[c], end = cloud.contourStart[c + 1];
+        for (PointId v = first; v < end; ++v) {
+          const PointId w = v + 1 < end ? v + 1 : first;
+          const double y0 = std::min(cloud[v].grid.y(), cloud[w].grid.y());
+          const double y1 = std::max(cloud[v].grid.y(), cloud[w].grid.y());
+          if (index.oneRow) {
+            use(0, v, w);
+            continue;
+          }
+          if (!(y0 >= lo && y1 <= hi)) continue;  // NaN: crosses no ray
+          for (auto r = static_cast<std::size_t>(std::floor(y0) - index.row0);
+               r <= static_cast<std::size_t>(std::floor(y1) - index.row0); ++r)
+            use(r, v, w);
+        }
+      }
+    };
+    forEachEdge([&](std::size_t r, PointId, PointId) { ++fill[r + 1]; });
+    for (std::size_t r = 0; r < rows; ++r) fill[r + 1] += fill[r];
+    index.start = fill;
+    index.edges.resize(fill.back());
+    forEachEdge([&](std::size_t r, PointId v, PointId w) { index.edges[fill[r]++] = {v, w}; });
+  }
+}
+
+/// Whether @p t (slice pair k, k + 1) is a wide triangle that strays (Sewer::strayArea).
+bool strays(const PointCloud& cloud, const PreparedPatches& prep, const Triangle& t, int k) {
+  // Only triangles with a rung (an edge between the slices) longer than this many voxels in
+  // plane: between neighbouring contours rungs are about one voxel, and the region tests walk
+  // both slices.
+  constexpr double kWideRung = 2.0;
+  double rung = 0.0;
+  for (int e = 0; e < 3; ++e) {
+    const auto &p = cloud[t[e]], &q = cloud[t[(e + 1) % 3]];
+    if (p.slice != q.slice) rung = std::max(rung, (p.grid - q.grid).norm());
+  }
+  if (rung <= kWideRung) return false;
+  const Vec2 c = (cloud[t[0]].grid + cloud[t[1]].grid + cloud[t[2]].grid) / 3.0;
+  return insideSlice(cloud, prep, c, k) == insideSlice(cloud, prep, c, k + 1);
+}
+
+/// Whether candidate @p t may not join a slice pair holding @p u (Sewer::crosses), with each
+/// triangle's isDegenerate() known.
+bool conflicts(std::span<const Vec3> positions, const Triangle& t, bool tDegenerate,
+               const Triangle& u, bool uDegenerate) {
+  if (tDegenerate || sameCorners(t, u)) return true;  // t's corners are distinct
+  if (uDegenerate) return false;
+  return trianglesIntersect(positions, t, u);
+}
+
+/// Sets aside the patch triangles that cannot stay (see the body), with their strip neighbours.
+void prunePatches(const PointCloud& cloud, PreparedPatches& prep, bool strayPatches) {
+  // Slice pairs are the unit of correctness: the patch stage's greedy strips may cross each
+  // other (oblique walls, fragment ends) or reuse a half-edge (two fans over one rung). Such a
+  // triangle cannot be repaired in place, and keeping it makes every later fill around it fail
+  // or cross. Set it aside with its strip neighbours, so that the hole it leaves is wide enough
+  // for the seam sewing's crossing-aware optimal tiling to re-tile.
+  std::vector<Triangle> all;         // every patch triangle, patch by patch
+  std::vector<std::size_t> patchOf;  // the patch of each
+  for (std::size_t p = 0; p < prep.patchTriangles.size(); ++p)
+    for (const Triangle& t : prep.patchTriangles[p]) {
+      all.push_back(t);
+      patchOf.push_back(p);
+    }
+  std::vector<char> bad(all.size(), 0);
+
+  // One edge table over every patch triangle (a linear counting sort): a half-edge used twice
+  // is two uses of one edge in the same direction; two triangles over the same three corners
+  // share every edge, so they meet in one edge's uses too. A corner repeated is no triangle.
+  const EdgeTable table = buildEdgeTable(all);
+  for (std::size_t r = 0; r < all.size(); ++r)
+    if (all[r][0] == all[r][1] || all[r][1] == all[r][2] || all[r][0] == all[r][2]) bad[r] = 1;
+  for (std::size_t g = 0; g < table.edgeCount(); ++g) {
+    const std::span<const EdgeUse> uses = table.edge(g);
+    if (uses.size() < 2) continue;
+    const auto forward =
+        std::count_if(uses.begin(), uses.end(), [](const EdgeUse& u) { return u.forward; });
+    for (const EdgeUse& u : uses)
+      if ((u.forward ? forward : static_cast<std::ptrdiff_t>(uses.size()) - forward) > 1)
+        bad[u.triangle] = 1;
+    for (std::size_t i = 0; i < uses.size(); ++i)
+      for (std::size_t j = i + 1; j < uses.size(); ++j) {
+        Triangle x = all[uses[i].triangle], y = all[uses[j].triangle];
+        std::sort(x.begin(), x.end());
+        std::sort(y.begin(), y.end());
+        if (x == y) bad[uses[i].triangle] = bad[uses[j].triangle] = 1;
+      }
+  }
+
+  // Crossing pairs per slice pair: a sweep over the triangles' boxes along x.
+  std::vector<std::pair<int, int>> slices(all.size());  // each triangle's lowest, highest slice
+  int minSlice = std::numeric_limits<int>::max(), maxSlice = std::numeric_limits<int>::min();
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    slices[r] = sliceRange(cloud, all[r]);
+    minSlice = std::min(minSlice, slices[r].first);
+    maxSlice = std::max(maxSlice, slices[r].first);
+  }
+  std::vector<std::vector<std::size_t>> perSlab(
+      all.empty() ? 0 : static_cast<std::size_t>(maxSlice - minSlice) + 1);
+  for (std::size_t r = 0; r < all.size(); ++r)
+    perSlab[static_cast<std::size_t>(slices[r].first - minSlice)].push_back(r);
+  std::vector<Eigen::AlignedBox3d> boxes(all.size());
+  std::vector<char> degenerate(all.size());
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    for (PointId v : all[r]) boxes[r].extend(prep.positions[v]);
+    degenerate[r] = isDegenerate(prep.positions, all[r]);
+  }
+  // The slice pairs in parallel: a triangle is in one slice pair's list only, so each sets its
+  // own triangles' marks.
+  tbb::parallel_for(std::size_t{0}, perSlab.size(), [&](std::size_t k) {
+    std::vector<std::size_t>& members = perSlab[k];
+    std::sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
+      return boxes[a].min().x() < boxes[b].min().x();
+    });
+    for (std::size_t a = 0; a < members.size(); ++a)
+      for (std::size_t b = a + 1; b < members.size(); ++b) {
+        const std::size_t ra = members[a], rb = members[b];
+        if (boxes[rb].min().x() > boxes[ra].max().x()) break;
+        if (!boxes[ra].intersects(boxes[rb])) continue;
+        if (conflicts(prep.positions, all[ra], degenerate[ra], all[rb], degenerate[rb]))
+          bad[ra] = bad[rb] = 1;
+      }
+  });
+
+  // A wide triangle standing over bone or empty space (strays): a strip's end fan across a
+  // thin bar to the far side of its own contour, or over a notch. Its far side is no surface.
+  if (strayPatches)
+    for (std::size_t r = 0; r < all.size(); ++r)
+      if (!bad[r] && slices[r].second == slices[r].first + 1 &&
+          strays(cloud, prep, all[r], slices[r].first))
+        bad[r] = 1;
+
+  // Widen each set-aside region by its edge neighbours (same patch), so the re-tiling has
+  // room to go round the strip it crossed.
+  constexpr int kRings = 2;
+  for (int ring = 0; ring < kRings; ++ring) {
+    std::vector<char> grown = bad;
+    for (std::size_t g = 0; g < table.edgeCount(); ++g) {
+      const std::span<const EdgeUse> uses = table.edge(g);
+      for (const EdgeUse& u : uses)
+        if (bad[u.triangle])
+          for (const EdgeUse& w : uses)
+            if (patchOf[w.triangle] == patchOf[u.triangle]) grown[w.triangle] = 1;
+    }
+    bad = std::move(grown);
+  }
+
+  std::vector<std::vector<Triangle>> kept(prep.patchTriangles.size());
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    if (bad[r])
+      ++prep.prunedTriangles;
+    else
+      kept[patchOf[r]].push_back(all[r]);
+  }
+  prep.patchTriangles = std::move(kept);
+}
+
+/// The patches of @p patchesPerLeaf as the sewing takes them in (PreparedPatches).
+std::shared_ptr<const PreparedPatches> preparePatches(
+    const PointCloud& cloud, const TetraTree& tree, const std::vector<LeafPatches>& patchesPerLeaf,
+    bool strayPatches) {
+  auto prep = std::make_shared<PreparedPatches>();
+  prep->positions = positionsOf(cloud);
+  for (std::uint32_t c = 0; c < cloud.contourCount(); ++c)
+    if (cloud.contourStart[c + 1] > cloud.contourStart[c])
+      prep->contoursBySlice[cloud[cloud.contourStart[c]].slice].push_back(c);
+  indexSliceEdges(cloud, *prep);
+
+  const bool mirrored = isMirrored(cloud.frame);
+  prep->points = cloud.size();
+  for (const LeafPatches& lp : patchesPerLeaf) {
+    if (lp.leaf >= tree.nodes().size() || !tree.node(lp.leaf).isLeaf())
+      throw InputError("sewing: node " + std::to_string(lp.leaf) + " is not a tetra-tree leaf");
+    for (const Patch& patch : lp.patches) {
+      prep->patchLeaf.push_back(lp.leaf);
+      std::vector<Triangle>& tris = prep->patchTriangles.emplace_back();
+      for (const Triangle& t : patch.triangles) {
+        for (PointId v : t)
+          if (v >= cloud.size())
+            throw InputError("sewing: a patch names point " + std::to_string(v) +
+                             ", but the fragment has " + std::to_string(cloud.size()));
+        tris.push_back(mirrored ? flipped(t) : t);
+      }
+      prep->triangles += tris.size();
+    }
+  }
+  prep->patches = prep->patchTriangles.size();
+  prunePatches(cloud, *prep, strayPatches);
+
+  // Each slice pair's patch triangles (the flat ones are left out of hole finding) and their
+  // patches.
+  std::map<int, std::vector<Triangle>> slabTriangles;
+  std::map<int, std::vector<int>> slabOwners;
+  for (std::size_t p = 0; p < prep->patchTriangles.size(); ++p)
+    for (const Triangle& t : prep->patchTriangles[p]) {
+      const auto [lo, hi] = sliceRange(cloud, t);
+      if (hi != lo + 1) continue;
+      slabTriangles[lo].push_back(t);
+      slabOwners[lo].push_back(static_cast<int>(p));
+    }
+  // Every slice pair that has contours on either side, including the pair below the first slice
+  // and above the last: there the whole contours are the stack's caps.
+  std::set<int> slabs;
+  for (const auto& [k, cs] : prep->contoursBySlice) {
+    slabs.insert(k - 1);
+    slabs.insert(k);
+  }
+  // Each slice pair's holes depend on its own contours and patch triangles only: found in
+  // parallel.
+  static const std::vector<std::uint32_t> kNone;
+  static const std::vector<Triangle> kNoTriangles;
+  static const std::vector<int> kNoOwners;
+  auto inMap = [](const auto& map, int k, const auto& none) -> decltype(none) {
+    const auto it = map.find(k);
+    return it == map.end() ? none : it->second;
+  };
+  prep->slabs.assign(slabs.begin(), slabs.end());
+  prep->holes.resize(prep->slabs.size());
+  tbb::parallel_for(std::size_t{0}, prep->slabs.size(), [&](std::size_t i) {
+    const int k = prep->slabs[i];
+    prep->holes[i] =
+        findSlabHoles(cloud, k, inMap(prep->contoursBySlice, k, kNone),
+                      inMap(prep->contoursBySlice, k + 1, kNone),
+                      inMap(slabTriangles, k, kNoTriangles), inMap(slabOwners, k, kNoOwners));
+  });
+  return prep;
+}
+
+/// @p prepared's preparation for @p strayPatches, made and kept there when it holds none of
+/// these sizes; made afresh when there is no @p prepared.
+std::shared_ptr<const PreparedPatches> takePrepared(SewingPreparation* prepared,
+                                                    const PointCloud& cloud, const TetraTree& tree,
+                                                    const std::vector<LeafPatches>& patchesPerLeaf,
+                                                    bool strayPatches) {
+  if (!prepared) return preparePatches(cloud, tree, patchesPerLeaf, strayPatches);
+  std::size_t patches = 0, triangles = 0;
+  for (const LeafPatches& lp : patchesPerLeaf)
+    for (const Patch& patch : lp.patches) {
+      ++patches;
+      triangles += patch.triangles.size();
+    }
+  SewingPreparation::Impl& impl = prepared->impl();
+  const std::size_t slot = strayPatches ? 1 : 0;
+  const std::lock_guard lock(impl.mutex[slot]);
+  const std::shared_ptr<const PreparedPatches>& held = impl.held[slot];
+  if (!held || held->points != cloud.size() || held->patches != patches ||
+      held->triangles != triangles) {
+    impl.held[slot] = preparePatches(cloud, tree, patchesPerLeaf, strayPatches);
+    ++impl.made;
+  }
+  return impl.held[slot];
+}
+
 // Boxed triangles bucketed on a grid over their xy extent, for the many small queries of one
 // strip tiling: the optimal tiling asks about 2 n m candidates, each against the slab's
 // triangles near the hole, and a ring of two whole contours has hundreds on each side. A short
@@ -351,25 +706,28 @@ struct SewingWork {
 
 class Sewer {
  public:
-  /// @p known, when given, is the memo of an earlier soup over the same points (the last one
-  /// sewn or validated): the repair's first search takes the pairs it holds from it.
+  /// @p prep: the patches prepared for @p strategy's strayPatches (preparePatches). @p known,
+  /// when given, is the memo of an earlier soup over the same points (the last one sewn or
+  /// validated): the repair's first search takes the pairs it holds from it.
   Sewer(const PointCloud& cloud, const TetraTree& tree, const SewingOptions& options,
-        SewingStrategy strategy, SewingWork& work, const CrossingMemo* known)
+        SewingStrategy strategy, SewingWork& work, std::shared_ptr<const PreparedPatches> prep,
+        const CrossingMemo* known)
       : cloud_(cloud),
         tree_(tree),
         options_(options),
-        positions_(positionsOf(cloud)),
+        prep_(std::move(prep)),
+        positions_(prep_->positions),
+        patchTriangles_(prep_->patchTriangles),
+        contoursBySlice_(prep_->contoursBySlice),
         strategy_(strategy),
         work_(work),
         known_(known) {}
 
-  SewingResult run(const std::vector<LeafPatches>& patchesPerLeaf);
+  SewingResult run();
   /// Whether the fallback met a loop the seam fallback would try (SewingStrategy::seamFallback).
   bool seamFallbackMet() const { return seamFallbackMet_; }
 
  private:
-  void collectPatches(const std::vector<LeafPatches>& patchesPerLeaf);
-  void prunePatches();
   /// The slab's crossing cost for one fill's candidate triangles (tileChains extraCost): per
   /// triangle already in slice pair (k, k + 1) that it crosses, +infinity when @p forbid (only
   /// crossing-free tilings), else kCrossingCost (the fewest crossings, then the least area).
@@ -389,8 +747,6 @@ class Sewer {
                                             std::optional<std::uint32_t> except = {}) const;
   /// Whether @p p (grid coordinates) lies inside the region of @p slice's contours.
   bool insideSlice(const Vec2& p, int slice) const;
-  /// Buckets every slice's contour edges by the grid rows they span, for insideSlice.
-  void indexSliceEdges();
   /// The projected area (grid units) of @p tris' wide slice-pair triangles that stand where no
   /// surface is: centroid inside both slices' regions (the bone's inside) or outside both
   /// (empty space). A strip between two contours lies where exactly one slice has bone.
@@ -518,25 +874,15 @@ class Sewer {
   const PointCloud& cloud_;
   const TetraTree& tree_;
   const SewingOptions& options_;
+  /// The patches as the sewing takes them in (preparePatches), and references into it.
+  std::shared_ptr<const PreparedPatches> prep_;
+  const std::vector<Vec3>& positions_;
+  const std::vector<std::vector<Triangle>>& patchTriangles_;  ///< index-space orientation
+  const std::map<int, std::vector<std::uint32_t>>& contoursBySlice_;
   HalfEdgeGuard guard_;
   SewingResult result_;
-  std::vector<std::vector<Triangle>> patchTriangles_;  ///< index-space orientation
-  std::map<int, std::vector<Triangle>> slabTriangles_;
-  std::map<int, std::vector<int>> slabOwners_;
   std::map<NodeId, std::vector<Job>> jobs_;
   std::vector<Job> caps_;
-  std::map<int, std::vector<std::uint32_t>> contoursBySlice_;
-  /// A slice's contour edges (first point, second point) by grid row: those of row r, the ones
-  /// whose y extent meets [row0 + r, row0 + r + 1), are edges[start[r] .. start[r + 1]).
-  /// Coordinates beyond any scan (more rows than edges) make one row of all the edges.
-  struct SliceEdges {
-    double row0 = 0;
-    bool oneRow = false;
-    std::vector<std::uint32_t> start;
-    std::vector<std::pair<PointId, PointId>> edges;
-  };
-  std::unordered_map<int, SliceEdges> sliceEdges_;
-  std::vector<Vec3> positions_;
   /// The soup triangles of each slice pair with their boxes: a fill's scan for the ones near it
   /// reads one array instead of each triangle's corners.
   std::unordered_map<int, std::vector<BoxGrid::Item>> slabIndex_;
@@ -632,9 +978,7 @@ bool Sewer::conflicts(const Triangle& t, const Triangle& u) const {
 
 bool Sewer::conflicts(const Triangle& t, bool tDegenerate, const Triangle& u,
                       bool uDegenerate) const {
-  if (tDegenerate || sameCorners(t, u)) return true;  // t's corners are distinct
-  if (uDegenerate) return false;
-  return trianglesIntersect(positions_, t, u);
+  return fm::conflicts(positions_, t, tDegenerate, u, uDegenerate);
 }
 
 void Sewer::registerTriangle(std::size_t index) {
@@ -647,137 +991,6 @@ void Sewer::registerTriangle(std::size_t index) {
   } else {
     for (int k = lo; k < hi; ++k) slabIndex_[k].push_back(item);
   }
-}
-
-void Sewer::collectPatches(const std::vector<LeafPatches>& patchesPerLeaf) {
-  const bool mirrored = isMirrored(cloud_.frame);
-  for (const LeafPatches& lp : patchesPerLeaf) {
-    if (lp.leaf >= tree_.nodes().size() || !tree_.node(lp.leaf).isLeaf())
-      throw InputError("sewing: node " + std::to_string(lp.leaf) + " is not a tetra-tree leaf");
-    for (const Patch& patch : lp.patches) {
-      result_.patchLeaf.push_back(lp.leaf);
-      std::vector<Triangle>& tris = patchTriangles_.emplace_back();
-      for (const Triangle& t : patch.triangles) {
-        for (PointId v : t)
-          if (v >= cloud_.size())
-            throw InputError("sewing: a patch names point " + std::to_string(v) +
-                             ", but the fragment has " + std::to_string(cloud_.size()));
-        tris.push_back(mirrored ? flipped(t) : t);
-      }
-    }
-  }
-  prunePatches();
-  for (std::size_t p = 0; p < patchTriangles_.size(); ++p)
-    for (const Triangle& t : patchTriangles_[p]) {
-      const auto [lo, hi] = sliceRange(cloud_, t);
-      if (hi != lo + 1) continue;  // not a slice-pair triangle: left out of hole finding
-      slabTriangles_[lo].push_back(t);
-      slabOwners_[lo].push_back(static_cast<int>(p));
-    }
-}
-
-void Sewer::prunePatches() {
-  // Slice pairs are the unit of correctness: the patch stage's greedy strips may cross each
-  // other (oblique walls, fragment ends) or reuse a half-edge (two fans over one rung). Such a
-  // triangle cannot be repaired in place, and keeping it makes every later fill around it fail
-  // or cross. Set it aside with its strip neighbours, so that the hole it leaves is wide enough
-  // for the seam sewing's crossing-aware optimal tiling to re-tile.
-  std::vector<Triangle> all;         // every patch triangle, patch by patch
-  std::vector<std::size_t> patchOf;  // the patch of each
-  for (std::size_t p = 0; p < patchTriangles_.size(); ++p)
-    for (const Triangle& t : patchTriangles_[p]) {
-      all.push_back(t);
-      patchOf.push_back(p);
-    }
-  std::vector<char> bad(all.size(), 0);
-
-  // One edge table over every patch triangle (a linear counting sort): a half-edge used twice
-  // is two uses of one edge in the same direction; two triangles over the same three corners
-  // share every edge, so they meet in one edge's uses too. A corner repeated is no triangle.
-  const EdgeTable table = buildEdgeTable(all);
-  for (std::size_t r = 0; r < all.size(); ++r)
-    if (all[r][0] == all[r][1] || all[r][1] == all[r][2] || all[r][0] == all[r][2]) bad[r] = 1;
-  for (std::size_t g = 0; g < table.edgeCount(); ++g) {
-    const std::span<const EdgeUse> uses = table.edge(g);
-    if (uses.size() < 2) continue;
-    const auto forward =
-        std::count_if(uses.begin(), uses.end(), [](const EdgeUse& u) { return u.forward; });
-    for (const EdgeUse& u : uses)
-      if ((u.forward ? forward : static_cast<std::ptrdiff_t>(uses.size()) - forward) > 1)
-        bad[u.triangle] = 1;
-    for (std::size_t i = 0; i < uses.size(); ++i)
-      for (std::size_t j = i + 1; j < uses.size(); ++j) {
-        Triangle x = all[uses[i].triangle], y = all[uses[j].triangle];
-        std::sort(x.begin(), x.end());
-        std::sort(y.begin(), y.end());
-        if (x == y) bad[uses[i].triangle] = bad[uses[j].triangle] = 1;
-      }
-  }
-
-  // Crossing pairs per slice pair: a sweep over the triangles' boxes along x.
-  std::vector<std::pair<int, int>> slices(all.size());  // each triangle's lowest, highest slice
-  int minSlice = std::numeric_limits<int>::max(), maxSlice = std::numeric_limits<int>::min();
-  for (std::size_t r = 0; r < all.size(); ++r) {
-    slices[r] = sliceRange(cloud_, all[r]);
-    minSlice = std::min(minSlice, slices[r].first);
-    maxSlice = std::max(maxSlice, slices[r].first);
-  }
-  std::vector<std::vector<std::size_t>> perSlab(
-      all.empty() ? 0 : static_cast<std::size_t>(maxSlice - minSlice) + 1);
-  for (std::size_t r = 0; r < all.size(); ++r)
-    perSlab[static_cast<std::size_t>(slices[r].first - minSlice)].push_back(r);
-  std::vector<Eigen::AlignedBox3d> boxes(all.size());
-  std::vector<char> degenerate(all.size());
-  for (std::size_t r = 0; r < all.size(); ++r) {
-    for (PointId v : all[r]) boxes[r].extend(positions_[v]);
-    degenerate[r] = isDegenerate(positions_, all[r]);
-  }
-  // The slice pairs in parallel: a triangle is in one slice pair's list only, so each sets its
-  // own triangles' marks.
-  tbb::parallel_for(std::size_t{0}, perSlab.size(), [&](std::size_t k) {
-    std::vector<std::size_t>& members = perSlab[k];
-    std::sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
-      return boxes[a].min().x() < boxes[b].min().x();
-    });
-    for (std::size_t a = 0; a < members.size(); ++a)
-      for (std::size_t b = a + 1; b < members.size(); ++b) {
-        const std::size_t ra = members[a], rb = members[b];
-        if (boxes[rb].min().x() > boxes[ra].max().x()) break;
-        if (!boxes[ra].intersects(boxes[rb])) continue;
-        if (conflicts(all[ra], degenerate[ra], all[rb], degenerate[rb])) bad[ra] = bad[rb] = 1;
-      }
-  });
-
-  // A wide triangle standing over bone or empty space (strays): a strip's end fan across a
-  // thin bar to the far side of its own contour, or over a notch. Its far side is no surface.
-  if (strategy_.strayPatches)
-    for (std::size_t r = 0; r < all.size(); ++r)
-      if (!bad[r] && slices[r].second == slices[r].first + 1 && strays(all[r], slices[r].first))
-        bad[r] = 1;
-
-  // Widen each set-aside region by its edge neighbours (same patch), so the re-tiling has
-  // room to go round the strip it crossed.
-  constexpr int kRings = 2;
-  for (int ring = 0; ring < kRings; ++ring) {
-    std::vector<char> grown = bad;
-    for (std::size_t g = 0; g < table.edgeCount(); ++g) {
-      const std::span<const EdgeUse> uses = table.edge(g);
-      for (const EdgeUse& u : uses)
-        if (bad[u.triangle])
-          for (const EdgeUse& w : uses)
-            if (patchOf[w.triangle] == patchOf[u.triangle]) grown[w.triangle] = 1;
-    }
-    bad = std::move(grown);
-  }
-
-  std::vector<std::vector<Triangle>> kept(patchTriangles_.size());
-  for (std::size_t r = 0; r < all.size(); ++r) {
-    if (bad[r])
-      ++result_.counts.prunedPatchTriangles;
-    else
-      kept[patchOf[r]].push_back(all[r]);
-  }
-  patchTriangles_ = std::move(kept);
 }
 
 std::function<double(const Triangle&)> Sewer::slabCost(int k, std::span<const PointId> lower,
@@ -950,77 +1163,11 @@ bool Sewer::bridgeInCleft(PointId a, PointId b, int k) const {
 }
 
 bool Sewer::insideSlice(const Vec2& p, int slice) const {
-  // The crossing number over the edges of p's row only: an edge the ray from p crosses spans
-  // p.y (crossesRay), so it is bucketed in that row; the others cross nothing.
-  const auto it = sliceEdges_.find(slice);
-  if (it == sliceEdges_.end()) return false;
-  const SliceEdges& index = it->second;
-  const double row = index.oneRow ? 0.0 : std::floor(p.y()) - index.row0;
-  if (!(row >= 0 && row < static_cast<double>(index.start.size() - 1))) return false;
-  const auto r = static_cast<std::size_t>(row);
-  bool in = false;
-  for (std::uint32_t e = index.start[r]; e < index.start[r + 1]; ++e)
-    if (crossesRay(cloud_[index.edges[e].first].grid, cloud_[index.edges[e].second].grid, p))
-      in = !in;
-  return in;
-}
-
-void Sewer::indexSliceEdges() {
-  for (const auto& [slice, contours] : contoursBySlice_) {
-    double lo = HUGE_VAL, hi = -HUGE_VAL;
-    std::size_t edgeCount = 0;  // a contour has as many edges as points
-    for (std::uint32_t c : contours)
-      for (PointId v = cloud_.contourStart[c]; v < cloud_.contourStart[c + 1]; ++v, ++edgeCount) {
-        lo = std::min(lo, cloud_[v].grid.y());
-        hi = std::max(hi, cloud_[v].grid.y());
-      }
-    if (!(lo <= hi)) continue;  // no finite point: inside nothing, as a scan of its edges says
-    SliceEdges& index = sliceEdges_[slice];
-    index.row0 = std::floor(lo);
-    index.oneRow = !(std::floor(hi) - index.row0 < static_cast<double>(edgeCount));
-    const std::size_t rows =
-        index.oneRow ? 1 : static_cast<std::size_t>(std::floor(hi) - index.row0) + 1;
-    // Two passes over each contour's edges: count per row, then place.
-    std::vector<std::uint32_t> fill(rows + 1, 0);
-    auto forEachEdge = [&](const auto& use) {
-      for (std::uint32_t c : contours) {
-        const PointId first = cloud_.contourStart[c], end = cloud_.contourStart[c + 1];
-        for (PointId v = first; v < end; ++v) {
-          const PointId w = v + 1 < end ? v + 1 : first;
-          const double y0 = std::min(cloud_[v].grid.y(), cloud_[w].grid.y());
-          const double y1 = std::max(cloud_[v].grid.y(), cloud_[w].grid.y());
-          if (index.oneRow) {
-            use(0, v, w);
-            continue;
-          }
-          if (!(y0 >= lo && y1 <= hi)) continue;  // NaN: crosses no ray
-          for (auto r = static_cast<std::size_t>(std::floor(y0) - index.row0);
-               r <= static_cast<std::size_t>(std::floor(y1) - index.row0); ++r)
-            use(r, v, w);
-        }
-      }
-    };
-    forEachEdge([&](std::size_t r, PointId, PointId) { ++fill[r + 1]; });
-    for (std::size_t r = 0; r < rows; ++r) fill[r + 1] += fill[r];
-    index.start = fill;
-    index.edges.resize(fill.back());
-    forEachEdge([&](std::size_t r, PointId v, PointId w) { index.edges[fill[r]++] = {v, w}; });
-  }
+  return fm::insideSlice(cloud_, *prep_, p, slice);
 }
 
 bool Sewer::strays(const Triangle& t, int k) const {
-  // Only triangles with a rung (an edge between the slices) longer than this many voxels in
-  // plane: between neighbouring contours rungs are about one voxel, and the region tests walk
-  // both slices.
-  constexpr double kWideRung = 2.0;
-  double rung = 0.0;
-  for (int e = 0; e < 3; ++e) {
-    const auto &p = cloud_[t[e]], &q = cloud_[t[(e + 1) % 3]];
-    if (p.slice != q.slice) rung = std::max(rung, (p.grid - q.grid).norm());
-  }
-  if (rung <= kWideRung) return false;
-  const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
-  return insideSlice(c, k) == insideSlice(c, k + 1);
+  return fm::strays(cloud_, *prep_, t, k);
 }
 
 double Sewer::strayArea(std::span<const Triangle> tris, int k) const {
@@ -2387,39 +2534,11 @@ void Sewer::addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int s
   result_.steps.push_back(std::move(step));
 }
 
-SewingResult Sewer::run(const std::vector<LeafPatches>& patchesPerLeaf) {
-  std::map<int, std::vector<std::uint32_t>>& contoursBySlice = contoursBySlice_;
-  for (std::uint32_t c = 0; c < cloud_.contourCount(); ++c)
-    if (cloud_.contourStart[c + 1] > cloud_.contourStart[c])
-      contoursBySlice[cloud_[cloud_.contourStart[c]].slice].push_back(c);
-  indexSliceEdges();
-  collectPatches(patchesPerLeaf);
-
-  // Every slice pair that has contours on either side, including the pair below the first slice
-  // and above the last: there the whole contours are the stack's caps.
-  std::set<int> slabs;
-  for (const auto& [k, cs] : contoursBySlice) {
-    slabs.insert(k - 1);
-    slabs.insert(k);
-  }
-  // Each slice pair's holes depend on its own contours and patch triangles only: found in
-  // parallel, then planned in slice order.
-  static const std::vector<std::uint32_t> kNone;
-  static const std::vector<Triangle> kNoTriangles;
-  static const std::vector<int> kNoOwners;
-  auto inMap = [](const auto& map, int k, const auto& none) -> decltype(none) {
-    const auto it = map.find(k);
-    return it == map.end() ? none : it->second;
-  };
-  const std::vector<int> slabList(slabs.begin(), slabs.end());
-  std::vector<std::vector<SlabHole>> holes(slabList.size());
-  tbb::parallel_for(std::size_t{0}, slabList.size(), [&](std::size_t i) {
-    const int k = slabList[i];
-    holes[i] = findSlabHoles(
-        cloud_, k, inMap(contoursBySlice, k, kNone), inMap(contoursBySlice, k + 1, kNone),
-        inMap(slabTriangles_, k, kNoTriangles), inMap(slabOwners_, k, kNoOwners));
-  });
-  for (std::size_t i = 0; i < slabList.size(); ++i) planSlab(slabList[i], holes[i]);
+SewingResult Sewer::run() {
+  result_.patchLeaf = prep_->patchLeaf;
+  result_.counts.prunedPatchTriangles = prep_->prunedTriangles;
+  // The holes of each slice pair, planned in slice order.
+  for (std::size_t i = 0; i < prep_->slabs.size(); ++i) planSlab(prep_->slabs[i], prep_->holes[i]);
 
   // A contour capped on both sides has no partner on either adjacent slice: a flat sliver with
   // no volume, left out rather than closed by two coincident caps.
@@ -2582,7 +2701,7 @@ struct RunAhead {
 SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,
                          const SewingOptions& options, const std::atomic<bool>* cancel,
-                         bool runAhead, const CrossingMemo* known) {
+                         bool runAhead, const CrossingMemo* known, SewingPreparation* prepared) {
   validate(options);
   // The sewing is a chain of local choices (which bridge, which tiling), and a choice that is
   // right on one piece can start a cascade on another. So the strategies run in turn, from the
@@ -2605,8 +2724,9 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     SewingStrategy strategy = sewingStrategy(s);
     strategy.seamFallback = seamFallback;
     const std::size_t before = w.tests;
-    Sewer sewer(cloud, tree, options, strategy, w, known);
-    SewingRun r{sewer.run(patchesPerLeaf), sewer.seamFallbackMet(), 0};
+    Sewer sewer(cloud, tree, options, strategy, w,
+                takePrepared(prepared, cloud, tree, patchesPerLeaf, strategy.strayPatches), known);
+    SewingRun r{sewer.run(), sewer.seamFallbackMet(), 0};
     r.tests = w.tests - before;
     r.result.counts.strategy = s;
     r.result.counts.seamFallback = seamFallback;

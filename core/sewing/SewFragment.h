@@ -33,6 +33,7 @@
 #include "core/tetratree/TetraTree.h"
 
 #include <atomic>
+#include <memory>
 #include <vector>
 
 namespace fm {
@@ -77,6 +78,37 @@ constexpr SewingStrategy sewingStrategy(int index) {
                       : SewingStrategy{false, false, false};
 }
 
+struct PreparedPatches;  // SewFragment.cpp
+
+/// The patches of one piece as the sewing takes them in: checked, the triangles that cross,
+/// double a half-edge or (SewingStrategy::strayPatches) stray set aside, and the holes they leave
+/// on every slice pair traced. That depends on the cloud and the patches (and on strayPatches),
+/// not on the sewing options, and it is a quarter of a re-sew on a pelvis fragment: kept here
+/// between sewings, a change of a sewing option (the viewer's slider, the bench's re-sew) sews
+/// without redoing it. Whoever changes the cloud, the tree or the patches calls clear(); a
+/// preparation of another number of points, patches or patch triangles is not taken either way.
+/// The runs of one sewing (a strategy sewn ahead) share it from two threads.
+class SewingPreparation {
+ public:
+  SewingPreparation();
+  ~SewingPreparation();
+  SewingPreparation(SewingPreparation&&) noexcept;
+  SewingPreparation& operator=(SewingPreparation&&) noexcept;
+
+  /// Forgets what it holds (the cloud, the tree or the patches changed).
+  void clear();
+  /// How many preparations it holds: one per value of SewingStrategy::strayPatches sewn.
+  std::size_t size() const;
+  /// How many it has made since it was constructed (clear() does not reset it), for the tests.
+  std::size_t made() const;
+
+  struct Impl;  ///< SewFragment.cpp
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Sews the patches of one fragment piece.
 /// @param[in] cloud           the piece's points (the patches' ids index it)
 /// @param[in] tree            the tetra-tree the patches were built in (built from @p cloud)
@@ -97,11 +129,14 @@ constexpr SewingStrategy sewingStrategy(int index) {
 ///                            sewn or validated), or none: the repair's search of the whole soup
 ///                            takes the pairs it holds from it (same answer, less work); the
 ///                            result's crossingMemo is the memo of the soup it searched
+/// @param[in,out] prepared    the preparation of these patches kept from an earlier sewing, or
+///                            none: what it lacks is made and kept in it (same result either way)
 /// @throws Cancelled when @p cancel became true
 SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
                          const std::vector<LeafPatches>& patchesPerLeaf,
                          const SewingOptions& options = {},
                          const std::atomic<bool>* cancel = nullptr, bool runAhead = true,
-                         const CrossingMemo* known = nullptr);
+                         const CrossingMemo* known = nullptr,
+                         SewingPreparation* prepared = nullptr);
 
 }  // namespace fm

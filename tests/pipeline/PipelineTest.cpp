@@ -152,6 +152,70 @@ TEST(Pipeline, ARerunTakingCrossingsFromTheLastSoupGivesWhatAFreshOneGives) {
   }
 }
 
+// The patches as the sewing takes them in (SewingPreparation) depend on no sewing option: a
+// re-sew takes them from the last sewing, a re-patch prepares them anew, and either gives what a
+// fresh sewing gives. On the condyle phantom a narrower threshold moves seams up the tree.
+TEST(Pipeline, AReSewStartsFromThePatchesTheLastSewingPrepared) {
+  Pipeline p;
+  p.setStudy(openStudy("phantom:condyle", {}).study);
+  p.run();
+  EXPECT_EQ(p.pieces().front()->sewingPreparation().made(), 1u);
+  EXPECT_EQ(p.pieces().front()->sewingPreparation().size(), 1u) << "the first strategy's only";
+  auto expectFresh = [&](const std::string& what) {
+    const FragmentMesher& m = *p.pieces().front();
+    const SewingResult fresh = sewFragment(m.cloud(), m.tree(), m.patches(), p.options().sewing);
+    EXPECT_EQ(fresh.soup.triangles, m.sewing().soup.triangles) << what;
+    EXPECT_EQ(fresh.soup.step, m.sewing().soup.step) << what;
+    EXPECT_EQ(fresh.steps.size(), m.sewing().steps.size()) << what;
+    EXPECT_EQ(fresh.patchLeaf, m.sewing().patchLeaf) << what;
+    EXPECT_EQ(fresh.counts.prunedPatchTriangles, m.sewing().counts.prunedPatchTriangles) << what;
+    EXPECT_EQ(fresh.counts.deferredGaps, m.sewing().counts.deferredGaps) << what;
+    EXPECT_EQ(fresh.counts.crossingTests, m.sewing().counts.crossingTests) << what;
+  };
+  const std::size_t firstDeferred = p.pieces().front()->sewing().counts.deferredGaps;
+  PipelineOptions o = p.options();
+  bool changed = false;
+  for (double gapMm : {0.5, 1.0}) {
+    o.sewing.maxGapMm = gapMm;
+    p.setOptions(o);
+    p.run();
+    EXPECT_EQ(p.pieces().front()->sewingPreparation().made(), 1u) << "gap " << gapMm;
+    expectFresh("re-sew, gap " + std::to_string(gapMm));
+    changed |= p.pieces().front()->sewing().counts.deferredGaps != firstDeferred;
+  }
+  EXPECT_TRUE(changed) << "a sewing threshold that moves a seam up the tree";
+
+  o.clusterDistanceMm = 3.0;
+  p.setOptions(o);
+  p.run();
+  EXPECT_EQ(p.pieces().front()->sewingPreparation().made(), 2u) << "new patches, prepared anew";
+  expectFresh("re-patch");
+}
+
+TEST(Pipeline, APreparationOfOtherPatchesIsNotTaken) {
+  Pipeline p;
+  p.setStudy(patellaStudy());
+  p.run();
+  const FragmentMesher& m = *p.pieces().front();
+  SewingPreparation prepared;
+  sewFragment(m.cloud(), m.tree(), m.patches(), p.options().sewing, nullptr, true, nullptr,
+              &prepared);
+  EXPECT_EQ(prepared.made(), 1u);
+  // The same patches less one: a sewing handed the preparation of the others makes its own.
+  std::vector<LeafPatches> fewer = m.patches();
+  ASSERT_FALSE(fewer.front().patches.empty());
+  fewer.front().patches.pop_back();
+  const SewingResult taken = sewFragment(m.cloud(), m.tree(), fewer, p.options().sewing, nullptr,
+                                         true, nullptr, &prepared);
+  EXPECT_EQ(prepared.made(), 2u);
+  const SewingResult fresh = sewFragment(m.cloud(), m.tree(), fewer, p.options().sewing);
+  EXPECT_EQ(taken.soup.triangles, fresh.soup.triangles);
+  EXPECT_EQ(taken.patchLeaf, fresh.patchLeaf);
+  EXPECT_NE(taken.soup.triangles, m.sewing().soup.triangles);
+  prepared.clear();
+  EXPECT_EQ(prepared.size(), 0u);
+}
+
 TEST(Pipeline, GivenLabelsSkipSegmentation) {
   PhantomOptions o;
   o.size = {80, 80, 40};
@@ -207,7 +271,8 @@ TEST(Pipeline, OneSliceFragmentsAreReportedNotMeshed) {
 TEST(Pipeline, SewingTheNextStrategyAheadGivesWhatSewingInTurnGives) {
   // The long-bone phantom's shaft is not valid with the first run of the first strategy, so its
   // second run has the next strategy's first run sewn ahead, then abandoned (the second run is
-  // valid). Sewn one run at a time instead, every piece has the same soup, steps and counts.
+  // valid); the two share the pipeline's SewingPreparation, from two threads. Sewn one run at a
+  // time instead, with no preparation kept, every piece has the same soup, steps and counts.
   Pipeline p;
   p.setStudy(openStudy("phantom:longbone", {}).study);
   p.run();
