@@ -38,16 +38,11 @@ std::vector<SlabHole> findSlabHoles(const PointCloud& cloud, int lowerSlice,
                                     std::span<const std::uint32_t> upperContours,
                                     std::span<const Triangle> triangles,
                                     std::span<const int> owner) {
-  // The half-edges the triangles use, sorted: a flat array searched, where a hash set of them
-  // cost an allocation per half-edge (the most of this function's time on a pelvis fragment).
-  std::vector<std::uint64_t> present;
-  present.reserve(3 * triangles.size());
-  for (const Triangle& t : triangles)
-    for (int e = 0; e < 3; ++e) present.push_back(key(t[e], t[(e + 1) % 3]));
-  std::sort(present.begin(), present.end());
-  auto has = [&](PointId a, PointId b) {
-    return std::binary_search(present.begin(), present.end(), key(a, b));
-  };
+  std::unordered_map<std::uint64_t, int> present;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int e = 0; e < 3; ++e)
+      present.emplace(key(triangles[t][e], triangles[t][(e + 1) % 3]), owner[t]);
+  auto has = [&](PointId a, PointId b) { return present.count(key(a, b)) != 0; };
 
   std::unordered_map<PointId, std::vector<OutEdge>> out;
   auto addMissing = [&](PointId a, PointId b, int who) { out[a].push_back({b, who}); };
