@@ -57,12 +57,30 @@ CrossingMemo::Pairs CrossingMemo::pairs(std::span<const Vec3> positions,
   const std::vector<std::uint64_t> keys = keysOf(triangles);
   if (keys.size() != triangles.size()) return selfIntersectingPairs(positions, triangles);
 
+  // Every triangle's key with its index, sorted: which the memo holds is one merge with its
+  // sorted keys (a binary search per triangle, each a chain of cache misses, took longer than
+  // the sort), and the held ones, in key order, are where its pairs are looked up below.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> byKey(triangles.size());
+  tbb::parallel_for(std::size_t{0}, triangles.size(), [&](std::size_t i) {
+    byKey[i] = {keys[i], static_cast<std::uint32_t>(i)};
+  });
+  tbb::parallel_sort(byKey.begin(), byKey.end());
+  std::vector<char> isHeld(triangles.size(), 0);
+  {
+    auto m = keys_.begin();
+    std::size_t kept = 0;
+    for (const auto& entry : byKey) {
+      while (m != keys_.end() && *m < entry.first) ++m;
+      if (m == keys_.end()) break;
+      if (*m != entry.first) continue;
+      isHeld[entry.second] = 1;
+      byKey[kept++] = entry;
+    }
+    byKey.resize(kept);
+  }
+
   // The triangles the memo holds first (in soup order), then the others: the search is asked
   // only for the pairs with one of the others.
-  std::vector<char> isHeld(triangles.size());
-  tbb::parallel_for(std::size_t{0}, triangles.size(), [&](std::size_t i) {
-    isHeld[i] = std::binary_search(keys_.begin(), keys_.end(), keys[i]);
-  });
   std::vector<std::uint32_t> order;  // position in the reordered soup -> index in triangles
   order.reserve(triangles.size());
   for (std::size_t i = 0; i < triangles.size(); ++i)
@@ -81,9 +99,6 @@ CrossingMemo::Pairs CrossingMemo::pairs(std::span<const Vec3> positions,
   }
 
   // The memo's pairs, for every triangle with each corner set (a soup may repeat one).
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> byKey(firstNew);
-  for (std::size_t k = 0; k < firstNew; ++k) byKey[k] = {keys[order[k]], order[k]};
-  tbb::parallel_sort(byKey.begin(), byKey.end());
   auto withKey = [&byKey](std::uint64_t key) {
     return std::equal_range(byKey.begin(), byKey.end(), std::pair{key, std::uint32_t{0}},
                             [](const auto& x, const auto& y) { return x.first < y.first; });
