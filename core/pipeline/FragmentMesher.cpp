@@ -5,7 +5,9 @@
 
 #include <tbb/parallel_for.h>
 #include <algorithm>
+#include <boost/container_hash/hash.hpp>
 #include <chrono>
+#include <unordered_map>
 
 namespace fm {
 namespace {
@@ -78,12 +80,40 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
                                                      : clusterOptionsFor(cloud_.frame).distanceMm;
   clusters_.clear();
   clusterLeaf_.clear();
-  // Each leaf's clusters depend on its own points only: found in parallel, gathered in leaf order.
+  // Each leaf's clusters depend on its own points (in order) and the distance only: a leaf whose
+  // points the last clustering met takes its clusters, the others' are found in parallel, and
+  // all are gathered in leaf order.
+  std::unordered_multimap<std::size_t, std::size_t> lastByHash;
+  if (clusteredAtMm_ == clusterDistanceMm_)
+    for (std::size_t i = 0; i < clusteredLeaves_.size(); ++i)
+      lastByHash.emplace(boost::hash_range(clusteredLeaves_[i].begin(), clusteredLeaves_[i].end()),
+                         i);
   const std::vector<NodeId> leaves = tree_.leaves();
   std::vector<std::vector<std::vector<PointId>>> perLeaf(leaves.size());
+  std::vector<char> taken(leaves.size(), 0);
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    const std::span<const PointId> points = tree_.points(leaves[i]);
+    const auto [first, end] =
+        lastByHash.equal_range(boost::hash_range(points.begin(), points.end()));
+    for (auto it = first; it != end; ++it)
+      if (std::ranges::equal(clusteredLeaves_[it->second], points)) {
+        perLeaf[i] = std::move(leafClusters_[it->second]);
+        taken[i] = 1;
+        break;
+      }
+  }
   tbb::parallel_for(std::size_t{0}, leaves.size(), [&](std::size_t i) {
-    perLeaf[i] = euclideanClusters(cloud_, tree_.points(leaves[i]), clusterDistanceMm_);
+    if (!taken[i])
+      perLeaf[i] = euclideanClusters(cloud_, tree_.points(leaves[i]), clusterDistanceMm_);
   });
+  clusteredLeaves_.clear();
+  for (NodeId leaf : leaves) {
+    const std::span<const PointId> points = tree_.points(leaf);
+    clusteredLeaves_.emplace_back(points.begin(), points.end());
+  }
+  leafClusters_ = perLeaf;
+  clusteredAtMm_ = clusterDistanceMm_;
+  reusedLeaves_ = static_cast<std::size_t>(std::count(taken.begin(), taken.end(), 1));
   for (std::size_t i = 0; i < leaves.size(); ++i)
     for (auto& cluster : perLeaf[i]) {
       clusters_.push_back(std::move(cluster));
@@ -93,24 +123,55 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
 }
 
 void FragmentMesher::buildPatches(const PipelineOptions& options) {
+  // The last build's patches, in patchedClusters_ order, when built with these options.
+  std::vector<Patch> last;
+  if (patchedWith_ == options.patches)
+    for (LeafPatches& lp : patches_)
+      for (Patch& patch : lp.patches) last.push_back(std::move(patch));
+  if (last.size() != patchedClusters_.size()) last.clear();
+  std::unordered_multimap<std::size_t, std::size_t> lastByHash;
+  for (std::size_t i = 0; i < last.size(); ++i)
+    lastByHash.emplace(boost::hash_range(patchedClusters_[i].begin(), patchedClusters_[i].end()),
+                       i);
   patches_.clear();
-  sewingPreparation_.clear();
   patchStats_ = {};
-  // Each cluster's patch depends on the cloud and the cluster only: built in parallel, gathered
-  // in cluster order, so the result is the same on any number of cores.
+  sewingPreparation_.clear();
+
+  // A cluster whose points (in order) a patch was built from last time takes that patch; the
+  // others' patches depend on the cloud and the cluster only: built in parallel, gathered in
+  // cluster order, so the result is the same on any number of cores.
   std::vector<Patch> built(clusters_.size());
   std::vector<PatchStats> stats(clusters_.size());
+  std::vector<char> taken(clusters_.size(), 0);
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    const auto [first, end] =
+        lastByHash.equal_range(boost::hash_range(clusters_[c].begin(), clusters_[c].end()));
+    for (auto it = first; it != end; ++it)
+      if (patchedClusters_[it->second] == clusters_[c]) {
+        built[c] = std::move(last[it->second]);
+        stats[c] = patchedStats_[it->second];
+        taken[c] = 1;
+        break;
+      }
+  }
   tbb::parallel_for(std::size_t{0}, clusters_.size(), [&](std::size_t c) {
-    if (!clusters_[c].empty())
+    if (!clusters_[c].empty() && !taken[c])
       built[c] = buildPatch(cloud_, clusters_[c], options.patches, &stats[c]);
   });
+  patchedClusters_.clear();
+  patchedStats_.clear();
+  reusedPatches_ = 0;
   for (std::size_t c = 0; c < clusters_.size(); ++c) {
     if (clusters_[c].empty()) continue;
     patchStats_.add(stats[c]);
+    reusedPatches_ += taken[c];
+    patchedClusters_.push_back(clusters_[c]);
+    patchedStats_.push_back(stats[c]);
     if (patches_.empty() || patches_.back().leaf != clusterLeaf_[c])
       patches_.push_back({clusterLeaf_[c], {}});
     patches_.back().patches.push_back(std::move(built[c]));
   }
+  patchedWith_ = options.patches;
 }
 
 void FragmentMesher::sew(const PipelineOptions& options) {

@@ -40,6 +40,12 @@ class FragmentMesher {
   const MeshReport& report() const { return report_; }
   /// The crossing pairs of the last soup validated (CrossingMemo.h), for the tests.
   const CrossingMemo& crossings() const { return crossings_; }
+  /// How many leaves the last clustering took the clusters of from the one before (their points
+  /// unchanged), for the tests.
+  std::size_t reusedLeaves() const { return reusedLeaves_; }
+  /// How many patches the last patch build took from the one before (their clusters' points
+  /// unchanged), for the tests.
+  std::size_t reusedPatches() const { return reusedPatches_; }
   /// The patches as the last sewing took them in (SewingPreparation), for the tests.
   const SewingPreparation& sewingPreparation() const { return sewingPreparation_; }
   double clusterDistanceMm() const { return clusterDistanceMm_; }
@@ -73,6 +79,20 @@ class FragmentMesher {
   /// The patches as the sewing takes them in, kept while they stand: a re-sew after a sewing
   /// option changed starts from it. Cleared with the patches.
   SewingPreparation sewingPreparation_;
+  /// The cluster each patch of patches_ was built from and its counts (in patch order), and the
+  /// options it was built with: the next build takes the patch of a cluster whose points did not
+  /// change instead of building it again. A cluster's patch depends on the cloud, its points and
+  /// the patch options only, and a new leaf size keeps most leaves, so most clusters.
+  std::vector<std::vector<PointId>> patchedClusters_;
+  /// Likewise each leaf's points at the last clustering, with its clusters (before the isolated
+  /// runs moved), and the distance they were found at: a leaf with the same points keeps them.
+  std::vector<std::vector<PointId>> clusteredLeaves_;
+  std::vector<std::vector<std::vector<PointId>>> leafClusters_;
+  double clusteredAtMm_ = 0;
+  std::size_t reusedLeaves_ = 0;
+  std::vector<PatchStats> patchedStats_;
+  PatchOptions patchedWith_;
+  std::size_t reusedPatches_ = 0;
   double clusterDistanceMm_ = 0;
   std::size_t absorbedRuns_ = 0;
   const std::atomic<bool>* cancel_ = nullptr;  ///< update()'s, for the sewing (it checks it too)

@@ -5,9 +5,11 @@
 #include "core/mesh/Distance.h"
 #include "core/mesh/SelfIntersection.h"
 #include "core/mesh/Validate.h"
+#include "core/patches/IsolatedRuns.h"
 #include "core/phantom/Phantom.h"
 #include "core/pipeline/StudySource.h"
 #include "core/sewing/SewFragment.h"
+#include "core/tetratree/EuclideanClusters.h"
 
 #include <gtest/gtest.h>
 
@@ -190,6 +192,57 @@ TEST(Pipeline, AReSewStartsFromThePatchesTheLastSewingPrepared) {
   p.run();
   EXPECT_EQ(p.pieces().front()->sewingPreparation().made(), 2u) << "new patches, prepared anew";
   expectFresh("re-patch");
+}
+
+// A leaf whose points did not change keeps its clusters, and a cluster whose points did not
+// change keeps its patch: what the stages give is what they give from scratch on the same tree.
+TEST(Pipeline, ARerunKeepsTheClustersAndPatchesOfWhatDidNotChange) {
+  Pipeline p;
+  p.setStudy(openStudy("phantom:condyle", {}).study);
+  p.run();
+  auto expectFromScratch = [&](const std::string& what) {
+    const FragmentMesher& m = *p.pieces().front();
+    std::vector<std::vector<PointId>> clusters;
+    for (NodeId leaf : m.tree().leaves())
+      for (auto& c : euclideanClusters(m.cloud(), m.tree().points(leaf), m.clusterDistanceMm()))
+        clusters.push_back(std::move(c));
+    absorbIsolatedRuns(m.cloud(), clusters, p.options().patches.isolatedRunMaxPoints);
+    EXPECT_EQ(clusters, m.clusters()) << what;
+    std::size_t c = 0, patches = 0;
+    for (const LeafPatches& lp : m.patches())
+      for (const Patch& patch : lp.patches) {
+        while (c < clusters.size() && clusters[c].empty()) ++c;
+        ASSERT_LT(c, clusters.size()) << what;
+        const Patch scratch = buildPatch(m.cloud(), clusters[c++], p.options().patches);
+        EXPECT_EQ(scratch.triangles, patch.triangles) << what << ", patch " << patches++;
+      }
+    const SewingResult fresh = sewFragment(m.cloud(), m.tree(), m.patches(), p.options().sewing);
+    EXPECT_EQ(fresh.soup.triangles, m.sewing().soup.triangles) << what;
+  };
+  EXPECT_EQ(p.pieces().front()->reusedLeaves(), 0u);
+  EXPECT_EQ(p.pieces().front()->reusedPatches(), 0u);
+
+  PipelineOptions o = p.options();
+  o.tree.maxLeafPoints = 1800;  // some leaves of 1 500 to 1 800 points are no longer split
+  p.setOptions(o);
+  p.run();
+  const std::size_t leaves = p.pieces().front()->tree().leaves().size();
+  EXPECT_GT(p.pieces().front()->reusedLeaves(), 0u);
+  EXPECT_LT(p.pieces().front()->reusedLeaves(), leaves) << "a leaf that changed";
+  EXPECT_GT(p.pieces().front()->reusedPatches(), 0u);
+  expectFromScratch("leaf size");
+
+  o.clusterDistanceMm = 2.0;  // every leaf clustered again; the clusters that stay keep patches
+  p.setOptions(o);
+  p.run();
+  EXPECT_EQ(p.pieces().front()->reusedLeaves(), 0u);
+  expectFromScratch("cluster distance");
+
+  o.patches.finishFactor = 2.5;  // every patch built again
+  p.setOptions(o);
+  p.run();
+  EXPECT_EQ(p.pieces().front()->reusedPatches(), 0u);
+  expectFromScratch("finish factor");
 }
 
 TEST(Pipeline, APreparationOfOtherPatchesIsNotTaken) {
