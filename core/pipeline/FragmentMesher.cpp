@@ -82,12 +82,16 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
   clusterLeaf_.clear();
   // Each leaf's clusters depend on its own points (in order) and the distance only: a leaf whose
   // points the last clustering met takes its clusters, the others' are found in parallel, and
-  // all are gathered in leaf order.
+  // all are gathered in leaf order. The last clustering's are taken out first: should this one
+  // throw, none is left half moved.
+  std::vector<std::vector<PointId>> lastLeaves = std::move(clusteredLeaves_);
+  std::vector<std::vector<std::vector<PointId>>> lastClusters = std::move(leafClusters_);
+  clusteredLeaves_.clear();
+  leafClusters_.clear();
   std::unordered_multimap<std::size_t, std::size_t> lastByHash;
-  if (clusteredAtMm_ == clusterDistanceMm_)
-    for (std::size_t i = 0; i < clusteredLeaves_.size(); ++i)
-      lastByHash.emplace(boost::hash_range(clusteredLeaves_[i].begin(), clusteredLeaves_[i].end()),
-                         i);
+  if (clusteredAtMm_ == clusterDistanceMm_ && lastLeaves.size() == lastClusters.size())
+    for (std::size_t i = 0; i < lastLeaves.size(); ++i)
+      lastByHash.emplace(boost::hash_range(lastLeaves[i].begin(), lastLeaves[i].end()), i);
   const std::vector<NodeId> leaves = tree_.leaves();
   std::vector<std::vector<std::vector<PointId>>> perLeaf(leaves.size());
   std::vector<char> taken(leaves.size(), 0);
@@ -96,9 +100,10 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
     const auto [first, end] =
         lastByHash.equal_range(boost::hash_range(points.begin(), points.end()));
     for (auto it = first; it != end; ++it)
-      if (std::ranges::equal(clusteredLeaves_[it->second], points)) {
-        perLeaf[i] = std::move(leafClusters_[it->second]);
+      if (std::ranges::equal(lastLeaves[it->second], points)) {
+        perLeaf[i] = std::move(lastClusters[it->second]);
         taken[i] = 1;
+        lastByHash.erase(it);  // taken once
         break;
       }
   }
@@ -106,12 +111,13 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
     if (!taken[i])
       perLeaf[i] = euclideanClusters(cloud_, tree_.points(leaves[i]), clusterDistanceMm_);
   });
-  clusteredLeaves_.clear();
+  std::vector<std::vector<PointId>> leafPoints;
   for (NodeId leaf : leaves) {
     const std::span<const PointId> points = tree_.points(leaf);
-    clusteredLeaves_.emplace_back(points.begin(), points.end());
+    leafPoints.emplace_back(points.begin(), points.end());
   }
   leafClusters_ = perLeaf;
+  clusteredLeaves_ = std::move(leafPoints);
   clusteredAtMm_ = clusterDistanceMm_;
   reusedLeaves_ = static_cast<std::size_t>(std::count(taken.begin(), taken.end(), 1));
   for (std::size_t i = 0; i < leaves.size(); ++i)

@@ -30,7 +30,7 @@ class FragmentMesher {
   const FragmentContours& contours() const { return contours_; }
   const PointCloud& cloud() const { return cloud_; }
   const TetraTree& tree() const { return tree_; }
-  /// Clusters of each leaf (after isolated-run absorption): leafClusters()[i] belongs to
+  /// Clusters of each leaf (after isolated-run absorption): clusters()[i] belongs to
   /// clusterLeaf()[i].
   const std::vector<std::vector<PointId>>& clusters() const { return clusters_; }
   const std::vector<NodeId>& clusterLeaf() const { return clusterLeaf_; }
@@ -84,15 +84,15 @@ class FragmentMesher {
   /// change instead of building it again. A cluster's patch depends on the cloud, its points and
   /// the patch options only, and a new leaf size keeps most leaves, so most clusters.
   std::vector<std::vector<PointId>> patchedClusters_;
+  std::vector<PatchStats> patchedStats_;
+  PatchOptions patchedWith_;
+  std::size_t reusedPatches_ = 0;
   /// Likewise each leaf's points at the last clustering, with its clusters (before the isolated
   /// runs moved), and the distance they were found at: a leaf with the same points keeps them.
   std::vector<std::vector<PointId>> clusteredLeaves_;
   std::vector<std::vector<std::vector<PointId>>> leafClusters_;
   double clusteredAtMm_ = 0;
   std::size_t reusedLeaves_ = 0;
-  std::vector<PatchStats> patchedStats_;
-  PatchOptions patchedWith_;
-  std::size_t reusedPatches_ = 0;
   double clusterDistanceMm_ = 0;
   std::size_t absorbedRuns_ = 0;
   const std::atomic<bool>* cancel_ = nullptr;  ///< update()'s, for the sewing (it checks it too)

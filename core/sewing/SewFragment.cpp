@@ -17,6 +17,7 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #include <Eigen/Geometry>
+#include <boost/container_hash/hash.hpp>
 
 #include <algorithm>
 #include <array>
@@ -258,8 +259,9 @@ struct PreparedPatches {
   /// triangles leave (findSlabHoles).
   std::vector<int> slabs;
   std::vector<std::vector<SlabHole>> holes;
-  /// What it was made from, in sizes (SewingPreparation: a mismatch is not taken).
-  std::size_t points = 0, patches = 0, triangles = 0;
+  /// What it was made from: the number of points and a hash of the patches (their leaves and
+  /// triangles). A preparation of other patches is not taken (SewingPreparation).
+  std::pair<std::size_t, std::size_t> madeFrom{0, 0};
 };
 
 struct SewingPreparation::Impl {
@@ -490,6 +492,20 @@ void prunePatches(const PointCloud& cloud, PreparedPatches& prep, bool strayPatc
   prep.patchTriangles = std::move(kept);
 }
 
+/// What a preparation is made from (PreparedPatches::madeFrom): the points, and a hash of every
+/// patch's leaf and triangles.
+std::pair<std::size_t, std::size_t> madeFrom(const PointCloud& cloud,
+                                             const std::vector<LeafPatches>& patchesPerLeaf) {
+  std::size_t hash = 0;
+  for (const LeafPatches& lp : patchesPerLeaf)
+    for (const Patch& patch : lp.patches) {
+      boost::hash_combine(hash, lp.leaf);
+      boost::hash_combine(hash, patch.triangles.size());
+      for (const Triangle& t : patch.triangles) boost::hash_range(hash, t.begin(), t.end());
+    }
+  return {cloud.size(), hash};
+}
+
 /// The patches of @p patchesPerLeaf as the sewing takes them in (PreparedPatches).
 std::shared_ptr<const PreparedPatches> preparePatches(
     const PointCloud& cloud, const TetraTree& tree, const std::vector<LeafPatches>& patchesPerLeaf,
@@ -502,7 +518,6 @@ std::shared_ptr<const PreparedPatches> preparePatches(
   indexSliceEdges(cloud, *prep);
 
   const bool mirrored = isMirrored(cloud.frame);
-  prep->points = cloud.size();
   for (const LeafPatches& lp : patchesPerLeaf) {
     if (lp.leaf >= tree.nodes().size() || !tree.node(lp.leaf).isLeaf())
       throw InputError("sewing: node " + std::to_string(lp.leaf) + " is not a tetra-tree leaf");
@@ -516,10 +531,9 @@ std::shared_ptr<const PreparedPatches> preparePatches(
                              ", but the fragment has " + std::to_string(cloud.size()));
         tris.push_back(mirrored ? flipped(t) : t);
       }
-      prep->triangles += tris.size();
     }
   }
-  prep->patches = prep->patchTriangles.size();
+  prep->madeFrom = madeFrom(cloud, patchesPerLeaf);
   prunePatches(cloud, *prep, strayPatches);
 
   // Each slice pair's patch triangles (the flat ones are left out of hole finding) and their
@@ -562,24 +576,17 @@ std::shared_ptr<const PreparedPatches> preparePatches(
 }
 
 /// @p prepared's preparation for @p strayPatches, made and kept there when it holds none of
-/// these sizes; made afresh when there is no @p prepared.
+/// these patches; made afresh when there is no @p prepared.
 std::shared_ptr<const PreparedPatches> takePrepared(SewingPreparation* prepared,
                                                     const PointCloud& cloud, const TetraTree& tree,
                                                     const std::vector<LeafPatches>& patchesPerLeaf,
                                                     bool strayPatches) {
   if (!prepared) return preparePatches(cloud, tree, patchesPerLeaf, strayPatches);
-  std::size_t patches = 0, triangles = 0;
-  for (const LeafPatches& lp : patchesPerLeaf)
-    for (const Patch& patch : lp.patches) {
-      ++patches;
-      triangles += patch.triangles.size();
-    }
   SewingPreparation::Impl& impl = prepared->impl();
   const std::size_t slot = strayPatches ? 1 : 0;
   const std::lock_guard lock(impl.mutex[slot]);
   const std::shared_ptr<const PreparedPatches>& held = impl.held[slot];
-  if (!held || held->points != cloud.size() || held->patches != patches ||
-      held->triangles != triangles) {
+  if (!held || held->madeFrom != madeFrom(cloud, patchesPerLeaf)) {
     impl.held[slot] = preparePatches(cloud, tree, patchesPerLeaf, strayPatches);
     ++impl.made;
   }
@@ -726,6 +733,10 @@ class Sewer {
   SewingResult run();
   /// Whether the fallback met a loop the seam fallback would try (SewingStrategy::seamFallback).
   bool seamFallbackMet() const { return seamFallbackMet_; }
+  /// The returned soup's open and non-manifold edges with its pinched vertices, and its
+  /// components, when the last repair round counted them on it (none changed since; the final
+  /// flip of a mirrored frame turns every triangle, which changes none of these counts).
+  std::optional<std::pair<std::size_t, std::size_t>> knownDefects() const { return knownDefects_; }
 
  private:
   /// The slab's crossing cost for one fill's candidate triangles (tileChains extraCost): per
@@ -895,6 +906,7 @@ class Sewer {
   bool inOverhang_ = false;       ///< fillOverhang is running (no nested ledges)
   bool polishing_ = false;        ///< polishStrayFans is re-filling (stray fans get ledges)
   bool seamFallbackMet_ = false;  ///< runFallback met a loop the seam fallback tries
+  std::optional<std::pair<std::size_t, std::size_t>> knownDefects_;  ///< knownDefects()
   bool underBar_ = false;         ///< filling the two sides of a saddle's bridge under a bar
   int fillDepth_ = 0;             ///< fillHole calls on the stack
   std::size_t bridgesTried_ = 6;  ///< bridges a saddle tries, closest first (more in repairs)
@@ -904,6 +916,23 @@ class Sewer {
   bool guardInStep_ = true;
   /// best_'s crossings and pinched vertices, then its islands left to merge.
   std::pair<std::size_t, std::size_t> bestRank_{};
+  /// Bumped at every change of the soup's triangles (a step's added, some dropped, an earlier
+  /// soup restored): what was found on the soup holds while this is unchanged.
+  std::size_t soupRevision_ = 0;
+  /// The soup's edge table, components and pinched vertices as the last repair round found them
+  /// (at revision `revision`): taken by dropOpenFlatPieces and by sewFragment's defect count
+  /// when nothing changed since, as on a soup the first round finds clean.
+  struct Topology {
+    std::size_t revision = 0;
+    EdgeTable table;
+    std::vector<std::size_t> component;
+    std::size_t pinched = 0;
+  };
+  std::optional<Topology> topology_;
+  /// topology_ when it is of the soup as it is now.
+  const Topology* currentTopology() const {
+    return topology_ && topology_->revision == soupRevision_ ? &*topology_ : nullptr;
+  }
   /// Soup triangles before this index are free of crossings among themselves (the repair's
   /// last detection saw them all and took out every one involved in a crossing).
   std::size_t freshFrom_ = 0;
@@ -1798,6 +1827,7 @@ void Sewer::polishStrayFans() {
   if (!selfIntersectingPairs(positions_, result_.soup.triangles, result_.soup.size() - appended)
            .empty()) {
     result_ = saved;
+    ++soupRevision_;
     guard_ = HalfEdgeGuard{};
     guard_.tryAdd(result_.soup.triangles);
     rebuildSlabIndex();
@@ -2084,6 +2114,7 @@ void Sewer::dropTriangles(const std::vector<char>& drop, bool inGuard) {
     step.end = kept.size();
   }
   result_.soup = std::move(kept);
+  ++soupRevision_;
   rebuildSlabIndex();
 }
 
@@ -2093,8 +2124,15 @@ std::size_t Sewer::dropOpenFlatPieces() {
   // often a three- or four-point contour): it bounds no volume, and left in it makes the mesh
   // open. It goes, as a contour with no partner on either side is left out.
   const std::vector<Triangle>& tris = result_.soup.triangles;
-  const EdgeTable table = buildEdgeTable(tris);
-  const std::vector<std::size_t> piece = componentLabels(tris.size(), table);
+  EdgeTable built;
+  std::vector<std::size_t> labelled;
+  const Topology* known = currentTopology();
+  if (!known) {
+    built = buildEdgeTable(tris);
+    labelled = componentLabels(tris.size(), built);
+  }
+  const EdgeTable& table = known ? known->table : built;
+  const std::vector<std::size_t>& piece = known ? known->component : labelled;
   const std::size_t pieces = piece.empty() ? 0 : *std::max_element(piece.begin(), piece.end()) + 1;
   std::vector<char> open(pieces, 0), bent(pieces, 0);
   std::vector<std::size_t> boundary(pieces, 0);
@@ -2151,6 +2189,7 @@ bool Sewer::dropTJunctions() {
 
 void Sewer::restoreBest() {
   result_ = std::move(*best_);
+  ++soupRevision_;
   guard_ = HalfEdgeGuard{};
   guardInStep_ = guard_.tryAdd(result_.soup.triangles);
   rebuildSlabIndex();
@@ -2371,10 +2410,14 @@ bool Sewer::repairRound(int round) {
   // pinched vertices and the components (for the islands below) are found beside it: three reads of
   // one soup, and the two checks are serial.
   std::vector<PointId> pinched;
+  EdgeTable table;
   std::vector<std::size_t> component;
   tbb::task_group checks;
   checks.run([&] { pinched = nonManifoldVertices(tris); });
-  checks.run([&] { component = componentLabels(tris.size(), buildEdgeTable(tris)); });
+  checks.run([&] {
+    table = buildEdgeTable(tris);
+    component = componentLabels(tris.size(), table);
+  });
   // (Should the search throw, the group's destructor waits for the checks before the vectors
   // they fill, declared before it, go.)
   CrossingMemo::Pairs found;
@@ -2407,6 +2450,7 @@ bool Sewer::repairRound(int round) {
   // The islands' overlap merges only on an otherwise clean soup: amid other repairs an island
   // may be a passing state, and its merge would take out strips the repair needs.
   const std::size_t merges = mergeIslands(slices, component, drop, defects == 0);
+  topology_ = Topology{soupRevision_, std::move(table), std::move(component), pinched.size()};
   if (defects + merges == 0) return true;
   // The least defective soup so far, kept should later rounds do worse: crossings and pinched
   // vertices first (an island is a valid surface, a crossing is not), then islands to merge.
@@ -2522,6 +2566,7 @@ void Sewer::addStep(SewKind kind, NodeId node, std::array<int, 2> patches, int s
   step.slice = slice;
   step.begin = result_.soup.size();
   const int id = static_cast<int>(result_.steps.size());
+  if (!triangles.empty()) ++soupRevision_;
   for (const Triangle& t : triangles) {
     result_.soup.add(t, static_cast<int>(node), id);
     registerTriangle(result_.soup.size() - 1);
@@ -2643,6 +2688,13 @@ SewingResult Sewer::run() {
   if (result_.counts.unrepaired == 0 && boundaryEdges == 0 && guardInStep_ && !work_.spent())
     polishStrayFans();
 
+  if (const Topology* known = currentTopology()) {
+    const EdgeCounts edges = countEdges(known->table);
+    knownDefects_.emplace(edges.boundary + edges.nonManifold + known->pinched,
+                          known->component.empty() ? 0
+                                                   : *std::max_element(known->component.begin(),
+                                                                       known->component.end()));
+  }
   if (isMirrored(cloud_.frame))
     for (Triangle& t : result_.soup.triangles) t = flipped(t);
   result_.crossingMemo = std::move(searched_);
@@ -2658,14 +2710,18 @@ struct SewingRun {
   SewingResult result;
   bool seamFallbackMet = false;
   std::size_t tests = 0;  ///< exact crossing tests it made
+  /// Sewer::knownDefects(): the soup's open, non-manifold and pinched count, and its components
+  /// less one, when the sewing counted them on the soup it returned.
+  std::optional<std::pair<std::size_t, std::size_t>> knownDefects;
 };
 
 /// A strategy's first run (without the seam fallback) sewn ahead by a TBB worker, while the runs
 /// before it go on here. It counts its tests on its own, within the budget left when it started;
 /// it is what the same run in turn gives if it made fewer tests than the budget left by then
-/// (the work limit is the only thing a run shares with the runs before it, and only whether it
-/// is spent matters). Abandoned when not needed, or once its tests and those of the runs in
-/// turn reach the whole limit: it stops at its next fill.
+/// (the work limit is the only thing a run shares with the runs before it that changes, and
+/// only whether it is spent matters; the SewingPreparation they share is made whole once and
+/// only read). Abandoned when not needed, or once its tests and those of the runs in turn reach
+/// the whole limit: it stops at its next fill.
 struct RunAhead {
   int strategy = -1;
   SewingWork work;
@@ -2689,8 +2745,11 @@ struct RunAhead {
   }
   void stop() {
     if (strategy < 0) return;
+    // Not group.cancel(): a cancelled task group cancels the TBB loops and task groups nested
+    // in its task, which then return with their work half done, and the run would go on with
+    // half results (an empty component list in its repair round) until its next fill. The flag
+    // stops it there, and a run not started yet returns at once.
     abandon = true;
-    group.cancel();  // not started yet: never starts
     wait();
     strategy = -1;
   }
@@ -2726,7 +2785,8 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     const std::size_t before = w.tests;
     Sewer sewer(cloud, tree, options, strategy, w,
                 takePrepared(prepared, cloud, tree, patchesPerLeaf, strategy.strayPatches), known);
-    SewingRun r{sewer.run(), sewer.seamFallbackMet(), 0};
+    SewingRun r{sewer.run(), sewer.seamFallbackMet(), 0, {}};
+    r.knownDefects = sewer.knownDefects();
     r.tests = w.tests - before;
     r.result.counts.strategy = s;
     r.result.counts.seamFallback = seamFallback;
@@ -2754,6 +2814,7 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     ahead.work.inTurn = &ahead.inTurn;
     ahead.work.total = work.limit;
     ahead.start([&ahead, &sewOnce, s] {
+      if (ahead.abandon) return;  // stopped before it started
       try {
         ahead.run = sewOnce(s, false, ahead.work);
       } catch (...) {
@@ -2794,16 +2855,22 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     // In order: open or non-manifold (no solid at all), crossing pairs, then extra components
     // (a piece is one connected solid, so several closed surfaces split it somewhere). The
     // pinched vertices are counted beside the edge table and the components.
-    std::size_t pinched = 0;
-    tbb::task_group checks;
-    checks.run([&] { pinched = countNonManifoldVertices(tris); });
-    const EdgeTable table = buildEdgeTable(tris);
-    const EdgeCounts edges = countEdges(table);
-    const std::vector<std::size_t> component = componentLabels(tris.size(), table);
-    checks.wait();
-    const Defects defects{
-        edges.boundary + edges.nonManifold + pinched, r.result.counts.unrepaired,
-        component.empty() ? 0 : *std::max_element(component.begin(), component.end())};
+    // The sewing's last repair round counted them when nothing changed the soup since.
+    std::pair<std::size_t, std::size_t> topology;
+    if (r.knownDefects) {
+      topology = *r.knownDefects;
+    } else {
+      std::size_t pinched = 0;
+      tbb::task_group checks;
+      checks.run([&] { pinched = countNonManifoldVertices(tris); });
+      const EdgeTable table = buildEdgeTable(tris);
+      const EdgeCounts edges = countEdges(table);
+      const std::vector<std::size_t> component = componentLabels(tris.size(), table);
+      checks.wait();
+      topology = {edges.boundary + edges.nonManifold + pinched,
+                  component.empty() ? 0 : *std::max_element(component.begin(), component.end())};
+    }
+    const Defects defects{topology.first, r.result.counts.unrepaired, topology.second};
     if (!best || defects < bestDefects) {
       best = std::move(r.result);
       bestDefects = defects;

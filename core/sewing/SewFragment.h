@@ -86,8 +86,9 @@ struct PreparedPatches;  // SewFragment.cpp
 /// not on the sewing options, and it is a quarter of a re-sew on a pelvis fragment: kept here
 /// between sewings, a change of a sewing option (the viewer's slider, the bench's re-sew) sews
 /// without redoing it. Whoever changes the cloud, the tree or the patches calls clear(); a
-/// preparation of another number of points, patches or patch triangles is not taken either way.
-/// The runs of one sewing (a strategy sewn ahead) share it from two threads.
+/// preparation of another number of points or of other patches (by a hash of their leaves and
+/// triangles) is not taken either way. The runs of one sewing (a strategy sewn ahead) share it
+/// from two threads. A moved-from one may only be assigned to or destroyed.
 class SewingPreparation {
  public:
   SewingPreparation();

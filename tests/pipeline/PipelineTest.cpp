@@ -209,13 +209,20 @@ TEST(Pipeline, ARerunKeepsTheClustersAndPatchesOfWhatDidNotChange) {
     absorbIsolatedRuns(m.cloud(), clusters, p.options().patches.isolatedRunMaxPoints);
     EXPECT_EQ(clusters, m.clusters()) << what;
     std::size_t c = 0, patches = 0;
+    PatchStats summed;
     for (const LeafPatches& lp : m.patches())
       for (const Patch& patch : lp.patches) {
         while (c < clusters.size() && clusters[c].empty()) ++c;
         ASSERT_LT(c, clusters.size()) << what;
-        const Patch scratch = buildPatch(m.cloud(), clusters[c++], p.options().patches);
-        EXPECT_EQ(scratch.triangles, patch.triangles) << what << ", patch " << patches++;
+        PatchStats stats;
+        const Patch scratch = buildPatch(m.cloud(), clusters[c++], p.options().patches, &stats);
+        summed.add(stats);
+        EXPECT_EQ(scratch.triangles, patch.triangles) << what << ", patch " << patches;
+        EXPECT_EQ(scratch.unsewn.size(), patch.unsewn.size()) << what << ", patch " << patches;
+        EXPECT_EQ(scratch.branchEnds.size(), patch.branchEnds.size()) << what;
+        EXPECT_EQ(scratch.isolatedRuns, patch.isolatedRuns) << what << ", patch " << patches++;
       }
+    EXPECT_EQ(summed.summary(), m.patchStats().summary()) << what;
     const SewingResult fresh = sewFragment(m.cloud(), m.tree(), m.patches(), p.options().sewing);
     EXPECT_EQ(fresh.soup.triangles, m.sewing().soup.triangles) << what;
   };
@@ -236,7 +243,31 @@ TEST(Pipeline, ARerunKeepsTheClustersAndPatchesOfWhatDidNotChange) {
   p.setOptions(o);
   p.run();
   EXPECT_EQ(p.pieces().front()->reusedLeaves(), 0u);
+  EXPECT_GT(p.pieces().front()->reusedPatches(), 0u);
   expectFromScratch("cluster distance");
+
+  // Nothing changed, the clusters made again twice: every leaf and every patch is taken.
+  auto patchCount = [&] {
+    std::size_t n = 0;
+    for (const LeafPatches& lp : p.pieces().front()->patches()) n += lp.patches.size();
+    return n;
+  };
+  for (int again = 0; again < 2; ++again) {
+    p.pieces().front()->invalidateFrom(Stage::Clusters);
+    p.run();
+    EXPECT_EQ(p.pieces().front()->reusedLeaves(), p.pieces().front()->tree().leaves().size());
+    EXPECT_EQ(p.pieces().front()->reusedPatches(), patchCount());
+    expectFromScratch("again " + std::to_string(again));
+  }
+
+  // The isolated runs' length moves points between the clusters after they are found: every
+  // leaf keeps its clusters, every patch is built again (a patch option changed).
+  o.patches.isolatedRunMaxPoints = 0;
+  p.setOptions(o);
+  p.run();
+  EXPECT_EQ(p.pieces().front()->reusedLeaves(), p.pieces().front()->tree().leaves().size());
+  EXPECT_EQ(p.pieces().front()->reusedPatches(), 0u);
+  expectFromScratch("isolated runs");
 
   o.patches.finishFactor = 2.5;  // every patch built again
   p.setOptions(o);
@@ -324,8 +355,9 @@ TEST(Pipeline, OneSliceFragmentsAreReportedNotMeshed) {
 TEST(Pipeline, SewingTheNextStrategyAheadGivesWhatSewingInTurnGives) {
   // The long-bone phantom's shaft is not valid with the first run of the first strategy, so its
   // second run has the next strategy's first run sewn ahead, then abandoned (the second run is
-  // valid); the two share the pipeline's SewingPreparation, from two threads. Sewn one run at a
-  // time instead, with no preparation kept, every piece has the same soup, steps and counts.
+  // valid); the two take their preparations from the pipeline's SewingPreparation, from two
+  // threads. Sewn one run at a time instead, with no preparation kept, every piece has the same
+  // soup, steps and counts.
   Pipeline p;
   p.setStudy(openStudy("phantom:longbone", {}).study);
   p.run();
