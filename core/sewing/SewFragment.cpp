@@ -506,10 +506,11 @@ std::pair<std::size_t, std::size_t> madeFrom(const PointCloud& cloud,
   return {cloud.size(), hash};
 }
 
-/// The patches of @p patchesPerLeaf as the sewing takes them in (PreparedPatches).
+/// The patches of @p patchesPerLeaf as the sewing takes them in (PreparedPatches); @p key is
+/// madeFrom() of them, when it is kept.
 std::shared_ptr<const PreparedPatches> preparePatches(
     const PointCloud& cloud, const TetraTree& tree, const std::vector<LeafPatches>& patchesPerLeaf,
-    bool strayPatches) {
+    bool strayPatches, std::pair<std::size_t, std::size_t> key = {}) {
   auto prep = std::make_shared<PreparedPatches>();
   prep->positions = positionsOf(cloud);
   for (std::uint32_t c = 0; c < cloud.contourCount(); ++c)
@@ -533,7 +534,7 @@ std::shared_ptr<const PreparedPatches> preparePatches(
       }
     }
   }
-  prep->madeFrom = madeFrom(cloud, patchesPerLeaf);
+  prep->madeFrom = key;
   prunePatches(cloud, *prep, strayPatches);
 
   // Each slice pair's patch triangles (the flat ones are left out of hole finding) and their
@@ -586,8 +587,8 @@ std::shared_ptr<const PreparedPatches> takePrepared(SewingPreparation* prepared,
   const std::size_t slot = strayPatches ? 1 : 0;
   const std::lock_guard lock(impl.mutex[slot]);
   const std::shared_ptr<const PreparedPatches>& held = impl.held[slot];
-  if (!held || held->madeFrom != madeFrom(cloud, patchesPerLeaf)) {
-    impl.held[slot] = preparePatches(cloud, tree, patchesPerLeaf, strayPatches);
+  if (const auto key = madeFrom(cloud, patchesPerLeaf); !held || held->madeFrom != key) {
+    impl.held[slot] = preparePatches(cloud, tree, patchesPerLeaf, strayPatches, key);
     ++impl.made;
   }
   return impl.held[slot];
@@ -1872,6 +1873,7 @@ void Sewer::runJob(const Job& job) {
 }
 
 void Sewer::runFallback() {
+  work_.stopIfCancelled();
   // Boundary half-edges of the soup, reversed: the loops the closing triangles must use. The
   // guard holds exactly the soup's half-edges.
   std::map<PointId, std::vector<PointId>> out;
@@ -2428,6 +2430,7 @@ bool Sewer::repairRound(int round) {
     found = selfIntersectingPairs(positions_, tris, freshFrom_);
   }
   checks.wait();
+  work_.stopIfCancelled();  // a run abandoned during the search stops here, not at its next fill
   for (const auto& [a, b] : found) {
     ++defects;
     const bool flatA = slices[a].first == slices[a].second;
@@ -2450,8 +2453,12 @@ bool Sewer::repairRound(int round) {
   // The islands' overlap merges only on an otherwise clean soup: amid other repairs an island
   // may be a passing state, and its merge would take out strips the repair needs.
   const std::size_t merges = mergeIslands(slices, component, drop, defects == 0);
-  topology_ = Topology{soupRevision_, std::move(table), std::move(component), pinched.size()};
-  if (defects + merges == 0) return true;
+  if (defects + merges == 0) {
+    // A clean soup stays as it is: what was found on it holds until it changes. (Any other
+    // round drops triangles at once; its topology is not kept.)
+    topology_ = Topology{soupRevision_, std::move(table), std::move(component), pinched.size()};
+    return true;
+  }
   // The least defective soup so far, kept should later rounds do worse: crossings and pinched
   // vertices first (an island is a valid surface, a crossing is not), then islands to merge.
   if (const std::pair<std::size_t, std::size_t> rank{defects, merges}; !best_ || rank < bestRank_) {
@@ -2721,7 +2728,7 @@ struct SewingRun {
 /// (the work limit is the only thing a run shares with the runs before it that changes, and
 /// only whether it is spent matters; the SewingPreparation they share is made whole once and
 /// only read). Abandoned when not needed, or once its tests and those of the runs in turn reach
-/// the whole limit: it stops at its next fill.
+/// the whole limit: it stops at its next fill, fallback or repair round.
 struct RunAhead {
   int strategy = -1;
   SewingWork work;
@@ -2783,8 +2790,10 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
     SewingStrategy strategy = sewingStrategy(s);
     strategy.seamFallback = seamFallback;
     const std::size_t before = w.tests;
-    Sewer sewer(cloud, tree, options, strategy, w,
-                takePrepared(prepared, cloud, tree, patchesPerLeaf, strategy.strayPatches), known);
+    std::shared_ptr<const PreparedPatches> prep =
+        takePrepared(prepared, cloud, tree, patchesPerLeaf, strategy.strayPatches);
+    w.stopIfCancelled();  // a run abandoned while it made the preparation
+    Sewer sewer(cloud, tree, options, strategy, w, std::move(prep), known);
     SewingRun r{sewer.run(), sewer.seamFallbackMet(), 0, {}};
     r.knownDefects = sewer.knownDefects();
     r.tests = w.tests - before;
@@ -2795,7 +2804,7 @@ SewingResult sewFragment(const PointCloud& cloud, const TetraTree& tree,
   // A piece the first run does not close is a hard one (abdomen-ct label 1 runs four): from the
   // second run on, the next strategy's first run is sewn ahead, a task for a TBB worker with
   // nothing else to do. One not yet started when it is needed runs here then, and one not needed
-  // never starts or stops at its next fill. A worker knows nothing of the pipeline's threads,
+  // never starts or stops at its next check. A worker knows nothing of the pipeline's threads,
   // though: while other pieces are sewn the run ahead shares the cores with them. The memory of
   // a second sewing is spent on the pieces that need several runs only.
   RunAhead ahead;

@@ -117,6 +117,9 @@ class SewingPreparation {
 ///                            returns them); leaves may be missing or repeated
 /// @param[in] options         validated (InputError otherwise)
 /// @return the soup (outward in mm, vertices = contour points only), the step log, the counts
+/// Not to be called from a TBB task whose group may be cancelled: a cancelled group cancels the
+/// loops nested in its task, which return with their work half done (the sewing's own runs sewn
+/// ahead are stopped by a flag instead).
 /// @param[in] cancel          when set and true, the sewing stops at its next fill (Cancelled):
 ///                            a piece's sewing can take a minute, the viewer's next change should
 ///                            not wait for it
