@@ -5,9 +5,8 @@
 
 #include <tbb/parallel_for.h>
 #include <algorithm>
-#include <boost/container_hash/hash.hpp>
 #include <chrono>
-#include <unordered_map>
+#include <utility>
 
 namespace fm {
 namespace {
@@ -84,29 +83,17 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
   // points the last clustering met takes its clusters, the others' are found in parallel, and
   // all are gathered in leaf order. The last clustering's are taken out first: should this one
   // throw, none is left half moved.
-  std::vector<std::vector<PointId>> lastLeaves = std::move(clusteredLeaves_);
-  std::vector<std::vector<std::vector<PointId>>> lastClusters = std::move(leafClusters_);
-  clusteredLeaves_.clear();
-  leafClusters_.clear();
-  std::unordered_multimap<std::size_t, std::size_t> lastByHash;
-  if (clusteredAtMm_ == clusterDistanceMm_ && lastLeaves.size() == lastClusters.size())
-    for (std::size_t i = 0; i < lastLeaves.size(); ++i)
-      lastByHash.emplace(boost::hash_range(lastLeaves[i].begin(), lastLeaves[i].end()), i);
+  PointListIndex last = std::exchange(clusteredLeaves_, {});
+  std::vector<std::vector<std::vector<PointId>>> lastClusters = std::exchange(leafClusters_, {});
+  if (clusteredAtMm_ != clusterDistanceMm_ || last.size() != lastClusters.size()) last = {};
   const std::vector<NodeId> leaves = tree_.leaves();
   std::vector<std::vector<std::vector<PointId>>> perLeaf(leaves.size());
   std::vector<char> taken(leaves.size(), 0);
-  for (std::size_t i = 0; i < leaves.size(); ++i) {
-    const std::span<const PointId> points = tree_.points(leaves[i]);
-    const auto [first, end] =
-        lastByHash.equal_range(boost::hash_range(points.begin(), points.end()));
-    for (auto it = first; it != end; ++it)
-      if (std::ranges::equal(lastLeaves[it->second], points)) {
-        perLeaf[i] = std::move(lastClusters[it->second]);
-        taken[i] = 1;
-        lastByHash.erase(it);  // taken once
-        break;
-      }
-  }
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+    if (const auto kept = last.take(tree_.points(leaves[i]))) {
+      perLeaf[i] = std::move(lastClusters[*kept]);
+      taken[i] = 1;
+    }
   tbb::parallel_for(std::size_t{0}, leaves.size(), [&](std::size_t i) {
     if (!taken[i])
       perLeaf[i] = euclideanClusters(cloud_, tree_.points(leaves[i]), clusterDistanceMm_);
@@ -117,7 +104,7 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
     leafPoints.emplace_back(points.begin(), points.end());
   }
   leafClusters_ = perLeaf;
-  clusteredLeaves_ = std::move(leafPoints);
+  clusteredLeaves_ = PointListIndex(std::move(leafPoints));
   clusteredAtMm_ = clusterDistanceMm_;
   reusedLeaves_ = static_cast<std::size_t>(std::count(taken.begin(), taken.end(), 1));
   for (std::size_t i = 0; i < leaves.size(); ++i)
@@ -129,16 +116,14 @@ void FragmentMesher::buildClusters(const PipelineOptions& options) {
 }
 
 void FragmentMesher::buildPatches(const PipelineOptions& options) {
-  // The last build's patches, in patchedClusters_ order, when built with these options.
+  // The last build's patches, in the order of the clusters they were built from, when built
+  // with these options.
   std::vector<Patch> last;
+  PointListIndex lastClusters = std::exchange(patchedClusters_, {});
   if (patchedWith_ == options.patches)
     for (LeafPatches& lp : patches_)
       for (Patch& patch : lp.patches) last.push_back(std::move(patch));
-  if (last.size() != patchedClusters_.size()) last.clear();
-  std::unordered_multimap<std::size_t, std::size_t> lastByHash;
-  for (std::size_t i = 0; i < last.size(); ++i)
-    lastByHash.emplace(boost::hash_range(patchedClusters_[i].begin(), patchedClusters_[i].end()),
-                       i);
+  if (last.size() != lastClusters.size() || last.size() != patchedStats_.size()) lastClusters = {};
   patches_.clear();
   patchStats_ = {};
   sewingPreparation_.clear();
@@ -149,34 +134,30 @@ void FragmentMesher::buildPatches(const PipelineOptions& options) {
   std::vector<Patch> built(clusters_.size());
   std::vector<PatchStats> stats(clusters_.size());
   std::vector<char> taken(clusters_.size(), 0);
-  for (std::size_t c = 0; c < clusters_.size(); ++c) {
-    const auto [first, end] =
-        lastByHash.equal_range(boost::hash_range(clusters_[c].begin(), clusters_[c].end()));
-    for (auto it = first; it != end; ++it)
-      if (patchedClusters_[it->second] == clusters_[c]) {
-        built[c] = std::move(last[it->second]);
-        stats[c] = patchedStats_[it->second];
-        taken[c] = 1;
-        break;
-      }
-  }
+  for (std::size_t c = 0; c < clusters_.size(); ++c)
+    if (const auto kept = lastClusters.take(clusters_[c])) {
+      built[c] = std::move(last[*kept]);
+      stats[c] = patchedStats_[*kept];
+      taken[c] = 1;
+    }
   tbb::parallel_for(std::size_t{0}, clusters_.size(), [&](std::size_t c) {
     if (!clusters_[c].empty() && !taken[c])
       built[c] = buildPatch(cloud_, clusters_[c], options.patches, &stats[c]);
   });
-  patchedClusters_.clear();
+  std::vector<std::vector<PointId>> patched;
   patchedStats_.clear();
   reusedPatches_ = 0;
   for (std::size_t c = 0; c < clusters_.size(); ++c) {
     if (clusters_[c].empty()) continue;
     patchStats_.add(stats[c]);
     reusedPatches_ += taken[c];
-    patchedClusters_.push_back(clusters_[c]);
+    patched.push_back(clusters_[c]);
     patchedStats_.push_back(stats[c]);
     if (patches_.empty() || patches_.back().leaf != clusterLeaf_[c])
       patches_.push_back({clusterLeaf_[c], {}});
     patches_.back().patches.push_back(std::move(built[c]));
   }
+  patchedClusters_ = PointListIndex(std::move(patched));
   patchedWith_ = options.patches;
 }
 

@@ -8,6 +8,7 @@
 #include "core/mesh/Validate.h"
 #include "core/patches/Patch.h"
 #include "core/pipeline/PipelineOptions.h"
+#include "core/pipeline/PointListIndex.h"
 #include "core/sewing/SewFragment.h"
 #include "core/tetratree/TetraTree.h"
 
@@ -83,13 +84,13 @@ class FragmentMesher {
   /// options it was built with: the next build takes the patch of a cluster whose points did not
   /// change instead of building it again. A cluster's patch depends on the cloud, its points and
   /// the patch options only, and a new leaf size keeps most leaves, so most clusters.
-  std::vector<std::vector<PointId>> patchedClusters_;
+  PointListIndex patchedClusters_;
   std::vector<PatchStats> patchedStats_;
   PatchOptions patchedWith_;
   std::size_t reusedPatches_ = 0;
   /// Likewise each leaf's points at the last clustering, with its clusters (before the isolated
   /// runs moved), and the distance they were found at: a leaf with the same points keeps them.
-  std::vector<std::vector<PointId>> clusteredLeaves_;
+  PointListIndex clusteredLeaves_;
   std::vector<std::vector<std::vector<PointId>>> leafClusters_;
   double clusteredAtMm_ = 0;
   std::size_t reusedLeaves_ = 0;
