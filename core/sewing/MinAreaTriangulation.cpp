@@ -11,7 +11,8 @@ namespace fm {
 
 std::optional<std::vector<Triangle>> minAreaTriangulation(
     const PointCloud& cloud, std::span<const PointId> loop,
-    const std::function<bool(PointId, PointId)>& edgeExists) {
+    const std::function<bool(PointId, PointId)>& edgeExists,
+    const std::function<double(std::size_t, std::size_t, std::size_t)>& weight) {
   const std::size_t n = loop.size();
   if (n < 3) return std::nullopt;
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -41,7 +42,8 @@ std::optional<std::vector<Triangle>> minAreaTriangulation(
       for (std::size_t k = i + 1; k < j; ++k) {
         const double c = cost[i * n + k] + cost[k * n + j];
         if (c == kInf || flat(i, k, j)) continue;
-        const double t = c + 0.5 * (p(k) - p(i)).cross(p(j) - p(i)).norm();
+        const double t =
+            c + (weight ? weight(i, k, j) : 0.5 * (p(k) - p(i)).cross(p(j) - p(i)).norm());
         if (t < cost[i * n + j]) {
           cost[i * n + j] = t;
           split[i * n + j] = static_cast<std::uint32_t>(k);

@@ -17,9 +17,13 @@ namespace fm {
 /// v_j), i < k < j in loop order, so each loop edge keeps its direction. Zero-area triangles
 /// (exactly collinear corners) are not used.
 /// @param[in] edgeExists  a diagonal it returns true for is not used; null: none avoided
-/// @return nullopt when n < 3 or no triangulation avoids the forbidden diagonals
+/// @param[in] weight  the cost of triangle (loop[i], loop[k], loop[j]), i < k < j, used instead
+///                    of its area (infinity: the triangle is not used); null: the area
+/// @return nullopt when n < 3 or no triangulation avoids the forbidden diagonals (and, with
+///         @p weight, the forbidden triangles)
 std::optional<std::vector<Triangle>> minAreaTriangulation(
     const PointCloud& cloud, std::span<const PointId> loop,
-    const std::function<bool(PointId, PointId)>& edgeExists);
+    const std::function<bool(PointId, PointId)>& edgeExists,
+    const std::function<double(std::size_t, std::size_t, std::size_t)>& weight = nullptr);
 
 }  // namespace fm

@@ -3,6 +3,7 @@
 #include "core/geometry/Error.h"
 #include "core/geometry/InclusionTest.h"
 #include "core/mesh/EdgeTable.h"
+#include "core/mesh/Predicates.h"
 #include "core/mesh/SelfIntersection.h"
 #include "core/mesh/TriangleIntersection.h"
 #include "core/mesh/Validate.h"
@@ -776,6 +777,11 @@ class Sewer {
   bool fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                     std::vector<std::vector<PointId>>& polylines, bool& branched,
                     LedgeSearch search, double strayBefore = 0.0);
+  /// A stray fan's hole (while polishing) tiled as one terrain over its own points: flat
+  /// triangles where one slice has bone over the other's empty space, sloped ones elsewhere;
+  /// see the definition. True when it takes most of @p strayBefore away.
+  bool fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                   std::vector<std::vector<PointId>>& polylines, double strayBefore);
   /// Re-fills the seams and branches whose triangles stray (strayArea), on a clean soup, with
   /// their lobes and bays capped; see the definition.
   void polishStrayFans();
@@ -1301,6 +1307,83 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
   return filled;
 }
 
+/// A bay of one slice that the other covers, with a notch of that other slice at its mouth
+/// (abdomen-ct label 2, slices 9-10: 79 points of slice 9 round the bay, 8 of slice 10 across
+/// its mouth). The truth there is the covering slice's underside, which marching cubes puts half
+/// a slice off; every strip tiling of the hole is a fan from the mouth over the bay (it stood
+/// 6.56 mm from marching cubes), and no ledge can be cut off it: each chord of the long chain
+/// meets the mouth's contour or has the notch's points under it. So the hole is triangulated
+/// as a whole, over its own points (minAreaTriangulation), by least area where
+/// - a flat triangle (three points of one slice) lies where one of the two slices has bone and
+///   the other has none (a ceiling or floor over the other's empty space, or a ledge's cap) and
+///   faces the way the hole turns in the slice plane; any other flat triangle is a wall in the
+///   bone, a lid over nothing or a fold, and is not used;
+/// - a sloped triangle that strays, or that turns against the hole (a fold in projection,
+///   though maybe not in space), counts four times its area: used only where nothing else fits;
+/// - a triangle that crosses the slice pair (or, flat, the neighbouring pair on its side) is
+///   ruled out, and the triangulation made again, a few times.
+/// Kept when its stray area is under half the fan's, as every re-fill of the polish is. Only
+/// polishing calls it, on a stray fan no ledge mends: one O(n^3) search each, a few per piece.
+bool Sewer::fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                        std::vector<std::vector<PointId>>& polylines, double strayBefore) {
+  constexpr std::size_t kMostPoints = 160;  // 0.7 M candidate triangles per search
+  constexpr int kSearches = 8;
+  constexpr double kStrayCost = 4.0;
+  const std::size_t n = loop.size();
+  if (n < 3 || n > kMostPoints) return false;
+  double twiceArea = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 &p = cloud_[loop[i]].grid, &q = cloud_[loop[(i + 1) % n]].grid;
+    twiceArea += p.x() * q.y() - q.x() * p.y();
+  }
+  if (!(twiceArea != 0.0)) return false;
+  const int turn = twiceArea > 0 ? 1 : -1;
+  const auto flat = [&](const Triangle& t) {
+    return cloud_[t[0]].slice == cloud_[t[1]].slice && cloud_[t[1]].slice == cloud_[t[2]].slice;
+  };
+  std::set<Triangle> ruledOut;  // corners in loop order, as the search names them
+  const auto weight = [&](std::size_t i, std::size_t m, std::size_t j) {
+    constexpr double kNever = std::numeric_limits<double>::infinity();
+    const Triangle t{loop[i], loop[m], loop[j]};
+    if (ruledOut.count(t)) return kNever;
+    const bool folds = orient2d(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid) == -turn;
+    const Vec3 &a = positions_[t[0]], &b = positions_[t[1]], &c = positions_[t[2]];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    if (!flat(t)) return folds || strays(t, k) ? kStrayCost * area : area;
+    if (folds) return kNever;
+    const int own = cloud_[t[0]].slice, other = own == k ? k + 1 : k;
+    const Vec2 centroid = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
+    if (insideSlice(centroid, own) == insideSlice(centroid, other)) return kNever;
+    return area;
+  };
+  const auto edgeExists = [&](PointId a, PointId b) { return exists(a, b); };
+  // A flat triangle on slice k or k + 1 also meets the slice pair on its other side.
+  const auto crosses = [&](const Triangle& t) {
+    const std::vector<Triangle> one{t};
+    if (crossesSlab(one, k)) return true;
+    if (!flat(t)) return false;
+    return crossesSlab(one, cloud_[t[0]].slice == k ? k - 1 : k + 1);
+  };
+  for (int search = 0; search < kSearches; ++search) {
+    const auto tiles = minAreaTriangulation(cloud_, loop, edgeExists, weight);
+    if (!tiles) return false;
+    std::size_t crossing = 0;
+    for (const Triangle& t : *tiles)
+      if (crosses(t)) {
+        ruledOut.insert(t);
+        ++crossing;
+      }
+    if (crossing > 0) continue;
+    if (!(2.0 * strayArea(*tiles, k) < strayBefore) || crossesSlab(*tiles, k) ||
+        !guard_.tryAdd(*tiles))
+      return false;
+    out.insert(out.end(), tiles->begin(), tiles->end());
+    polylines.push_back(loop);
+    return true;
+  }
+  return false;
+}
+
 bool Sewer::fillJob(const std::vector<PointId>& loop, int k, std::vector<Triangle>& tris,
                     std::vector<std::vector<PointId>>& polylines, bool& branched) {
   pending_ = &tris;
@@ -1401,7 +1484,8 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
     if ((polishing_ || (underBar_ && strategy_.ledges)) && !inOverhang_) {
       if (const double stray = strayArea(*tiles, k);
           stray > kStrayArea &&
-          fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray))
+          (fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray) ||
+           (polishing_ && fillTerrain(loop, k, out, polylines, stray))))
         return true;
     }
     if (!guard_.tryAdd(*tiles)) return false;

@@ -200,10 +200,27 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
                                          spacing[2] * spacing[2]))
           << "one voxel diagonal";
     }
+    if (m.contours().label == 2 && m.contours().piece == 0) {
+      // Its worst fan (slices 9-10: from a notch of slice 10 over a bay of slice 9 that slice 10
+      // covers) stood 6.56 mm from marching cubes until the polish tiled such holes as terrains
+      // with the bay's ceiling flat (4.82 mm, 2026-12-21, twenty-second session): within the
+      // voxel diagonal. Its Euler characteristic is -22 before and after (the CGAL meshcheck
+      // agrees).
+      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -22);
+      const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
+      const DistanceReport d = surfaceDistance({positionsOf(m.cloud()), m.sewing().soup.triangles},
+                                               {mc.positions, mc.triangles});
+      EXPECT_LE(d.hausdorffMm, std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] +
+                                         spacing[2] * spacing[2]))
+          << "one voxel diagonal";
+    }
     if (m.contours().label == 5 && m.contours().piece == 0) {
       // Its worst fan (slices 73-74, one point to a chain 15 mm away) stood 6.24 mm from
       // marching cubes until the polish re-filled regions of three boundary loops (6.00 mm,
       // 2026-12-20; its Euler characteristic -40 before and after, the CGAL meshcheck agrees).
+      // Since the terrain re-fills (2026-12-21) its worst point, a bridge over empty space on
+      // slices 87-88, is 6.09 mm: two of its fans (slices 73-74 and 81-82) are terrains now,
+      // and the sewing after them chose differently there.
       EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -40);
       const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
       const DistanceReport d = surfaceDistance({positionsOf(m.cloud()), m.sewing().soup.triangles},

@@ -130,6 +130,42 @@ TEST(MinArea, QuadPicksTheShorterDiagonalOfAFoldedQuad) {
   EXPECT_FALSE(minAreaTriangulation(cloud, ids(4), [](PointId, PointId) { return true; }));
 }
 
+TEST(MinArea, AWeightRulesTrianglesOutAndPricesTheRest) {
+  // A square: by area either diagonal does. A weight that forbids triangle (0, 1, 2) leaves
+  // the split along 1-3; one pricing (1, 2, 3) high leaves the split along 0-2; one forbidding
+  // a triangle of each split leaves none.
+  const std::vector<Vec3> pts{{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+  FragmentContours fragment;
+  Contour c;
+  for (const Vec3& p : pts) {
+    c.points.push_back(p);
+    c.grid.push_back(p.head<2>());
+  }
+  fragment.contours.push_back(c);
+  const PointCloud cloud = makePointCloud(fragment);
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const auto split13 =
+      minAreaTriangulation(cloud, ids(4), nullptr, [](std::size_t i, std::size_t k, std::size_t j) {
+        return i == 0 && k == 1 && j == 2 ? kNever : 1.0;
+      });
+  ASSERT_TRUE(split13);
+  for (const Triangle& t : *split13)
+    EXPECT_TRUE(std::find(t.begin(), t.end(), 1) != t.end() &&
+                std::find(t.begin(), t.end(), 3) != t.end());
+  const auto split02 =
+      minAreaTriangulation(cloud, ids(4), nullptr, [](std::size_t i, std::size_t k, std::size_t j) {
+        return i == 1 && k == 2 && j == 3 ? 10.0 : 1.0;
+      });
+  ASSERT_TRUE(split02);
+  for (const Triangle& t : *split02)
+    EXPECT_TRUE(std::find(t.begin(), t.end(), 0) != t.end() &&
+                std::find(t.begin(), t.end(), 2) != t.end());
+  EXPECT_FALSE(
+      minAreaTriangulation(cloud, ids(4), nullptr, [](std::size_t i, std::size_t k, std::size_t j) {
+        return (i == 0 && k == 1 && j == 2) || (i == 0 && k == 1 && j == 3) ? kNever : 1.0;
+      }));
+}
+
 // A chain of 5 points on slice 0 (ids 0..4) under a chain of 3 on slice 1 (ids 5..7).
 struct TwoChains {
   PointCloud cloud;
