@@ -1,8 +1,9 @@
 #pragma once
 /// @file MinAreaTriangulation.h
-/// The fallback for a non-planar boundary loop: the triangulation of the polygon over its own
-/// vertices with least total area (dynamic programming over sub-polygons, O(n^3) time, O(n^2)
-/// memory), avoiding diagonals that already are mesh edges.
+/// The triangulation of a boundary loop over its own vertices with least total area, or least
+/// total weight (dynamic programming over sub-polygons, O(n^3) time, O(n^2) memory), avoiding
+/// diagonals that already are mesh edges: the fallback for a non-planar loop, and a stray fan's
+/// terrain (the sewing's polish, with weights).
 #include "core/geometry/PointCloud.h"
 #include "core/mesh/TriangleSoup.h"
 
@@ -18,7 +19,8 @@ namespace fm {
 /// (exactly collinear corners) are not used.
 /// @param[in] edgeExists  a diagonal it returns true for is not used; null: none avoided
 /// @param[in] weight  the cost of triangle (loop[i], loop[k], loop[j]), i < k < j, used instead
-///                    of its area (infinity: the triangle is not used); null: the area
+///                    of its area (infinity: the triangle is not used); null: the area. It is
+///                    not asked about zero-area triangles, which are never used
 /// @return nullopt when n < 3 or no triangulation avoids the forbidden diagonals (and, with
 ///         @p weight, the forbidden triangles)
 std::optional<std::vector<Triangle>> minAreaTriangulation(

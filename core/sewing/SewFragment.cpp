@@ -1313,22 +1313,30 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
 /// a slice off; every strip tiling of the hole is a fan from the mouth over the bay (it stood
 /// 6.56 mm from marching cubes), and no ledge can be cut off it: each chord of the long chain
 /// meets the mouth's contour or has the notch's points under it. So the hole is triangulated
-/// as a whole, over its own points (minAreaTriangulation), by least area where
-/// - a flat triangle (three points of one slice) lies where one of the two slices has bone and
-///   the other has none (a ceiling or floor over the other's empty space, or a ledge's cap) and
-///   faces the way the hole turns in the slice plane; any other flat triangle is a wall in the
-///   bone, a lid over nothing or a fold, and is not used;
-/// - a sloped triangle that strays, or that turns against the hole (a fold in projection,
-///   though maybe not in space), counts four times its area: used only where nothing else fits;
+/// as a whole, over its own points (minAreaTriangulation), by least weighted area:
+/// - a flat triangle (three points of one slice) is used only where, at its centroid, one of
+///   the two slices has bone and the other has none (a ceiling or floor over the other's empty
+///   space, or a ledge's cap), facing away from that bone: in index space +k over bone on slice
+///   k, -k under bone on slice k + 1 (counter-clockwise in (i, j) faces +k). Any other flat
+///   triangle is a wall in the bone, a lid over nothing or a fold;
+/// - a sloped triangle that strays, or that turns against the hole in the slice plane (a fold
+///   in projection, though maybe not in space), counts four times its area: used only where
+///   nothing else fits;
 /// - a triangle that crosses the slice pair (or, flat, the neighbouring pair on its side) is
-///   ruled out, and the triangulation made again, a few times.
+///   ruled out, and the triangulation made again, up to eight times; once none does, of two
+///   tiles crossing each other one is.
+/// The centroid decides, as for strays: a flat triangle at the rim of a ceiling mostly has a
+/// contour point of the other slice under part of it (refusing those, as the ledge search does,
+/// left most of abdomen-ct label 2's fans as they were).
 /// Kept when its stray area is under half the fan's, as every re-fill of the polish is. Only
-/// polishing calls it, on a stray fan no ledge mends: one O(n^3) search each, a few per piece.
+/// polishing calls it, on a stray fan no ledge mends (inside a saddle, once per side of each
+/// bridge tried): each search is O(n^3) in the hole's points, up to 160.
 bool Sewer::fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                         std::vector<std::vector<PointId>>& polylines, double strayBefore) {
-  constexpr std::size_t kMostPoints = 160;  // 0.7 M candidate triangles per search
+  constexpr std::size_t kMostPoints = 160;  // 0.68 M candidate triangles
   constexpr int kSearches = 8;
   constexpr double kStrayCost = 4.0;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
   const std::size_t n = loop.size();
   if (n < 3 || n > kMostPoints) return false;
   double twiceArea = 0.0;
@@ -1336,49 +1344,82 @@ bool Sewer::fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Tri
     const Vec2 &p = cloud_[loop[i]].grid, &q = cloud_[loop[(i + 1) % n]].grid;
     twiceArea += p.x() * q.y() - q.x() * p.y();
   }
-  if (!(twiceArea != 0.0)) return false;
-  const int turn = twiceArea > 0 ? 1 : -1;
+  const int turn = twiceArea > 0 ? 1 : twiceArea < 0 ? -1 : 0;
   const auto flat = [&](const Triangle& t) {
     return cloud_[t[0]].slice == cloud_[t[1]].slice && cloud_[t[1]].slice == cloud_[t[2]].slice;
   };
-  std::set<Triangle> ruledOut;  // corners in loop order, as the search names them
-  const auto weight = [&](std::size_t i, std::size_t m, std::size_t j) {
-    constexpr double kNever = std::numeric_limits<double>::infinity();
+  // What each candidate is, found once (the searches differ only in what is ruled out):
+  // 0 not yet looked at, 1 plain, 2 priced kStrayCost times, 3 never used.
+  std::vector<std::uint8_t> kind(n * n * n, 0);
+  const auto at = [n](std::size_t i, std::size_t m, std::size_t j) { return (i * n + m) * n + j; };
+  const auto classify = [&](std::size_t i, std::size_t m, std::size_t j) -> std::uint8_t {
     const Triangle t{loop[i], loop[m], loop[j]};
-    if (ruledOut.count(t)) return kNever;
-    const bool folds = orient2d(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid) == -turn;
-    const Vec3 &a = positions_[t[0]], &b = positions_[t[1]], &c = positions_[t[2]];
-    const double area = 0.5 * (b - a).cross(c - a).norm();
-    if (!flat(t)) return folds || strays(t, k) ? kStrayCost * area : area;
-    if (folds) return kNever;
-    const int own = cloud_[t[0]].slice, other = own == k ? k + 1 : k;
+    const int o = orient2d(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid);
+    if (!flat(t)) return (turn != 0 && o == -turn) || strays(t, k) ? 2 : 1;
     const Vec2 centroid = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
-    if (insideSlice(centroid, own) == insideSlice(centroid, other)) return kNever;
-    return area;
+    const bool below = insideSlice(centroid, k), above = insideSlice(centroid, k + 1);
+    if (below == above) return 3;
+    return o == (below ? 1 : -1) ? 1 : 3;
   };
-  const auto edgeExists = [&](PointId a, PointId b) { return exists(a, b); };
+  const auto weight = [&](std::size_t i, std::size_t m, std::size_t j) {
+    std::uint8_t& c = kind[at(i, m, j)];
+    if (c == 0) c = classify(i, m, j);
+    if (c == 3) return kNever;
+    const Vec3 &a = positions_[loop[i]], &b = positions_[loop[m]], &d = positions_[loop[j]];
+    const double area = 0.5 * (b - a).cross(d - a).norm();
+    return c == 2 ? kStrayCost * area : area;
+  };
+  // Loop positions of each tile (the search names corners by position; a point the loop visits
+  // twice is at two).
+  std::unordered_map<PointId, std::vector<std::size_t>> positionsOf;
+  for (std::size_t i = 0; i < n; ++i) positionsOf[loop[i]].push_back(i);
+  const auto ruleOut = [&](const Triangle& t) {
+    for (std::size_t i : positionsOf[t[0]])
+      for (std::size_t m : positionsOf[t[1]])
+        for (std::size_t j : positionsOf[t[2]])
+          if (i < m && m < j) kind[at(i, m, j)] = 3;
+  };
   // A flat triangle on slice k or k + 1 also meets the slice pair on its other side.
-  const auto crosses = [&](const Triangle& t) {
+  const auto unfit = [&](const Triangle& t) {
     const std::vector<Triangle> one{t};
     if (crossesSlab(one, k)) return true;
     if (!flat(t)) return false;
     return crossesSlab(one, cloud_[t[0]].slice == k ? k - 1 : k + 1);
   };
+  const auto edgeExists = [&](PointId a, PointId b) { return exists(a, b); };
   for (int search = 0; search < kSearches; ++search) {
+    work_.stopIfCancelled();
     const auto tiles = minAreaTriangulation(cloud_, loop, edgeExists, weight);
     if (!tiles) return false;
-    std::size_t crossing = 0;
+    bool ruled = false;
     for (const Triangle& t : *tiles)
-      if (crosses(t)) {
-        ruledOut.insert(t);
-        ++crossing;
+      if (unfit(t)) {
+        ruleOut(t);
+        ruled = true;
       }
-    if (crossing > 0) continue;
-    if (!(2.0 * strayArea(*tiles, k) < strayBefore) || crossesSlab(*tiles, k) ||
-        !guard_.tryAdd(*tiles))
-      return false;
+    // Of two tiles that cross each other, the sloped one (a flat one here is honest), or the
+    // larger; looked for only once no tile crosses the soup: those crossings mostly go with
+    // the tiles ruled out (on abdomen-ct label 2, ruling these out as well left a third more
+    // stray area, and the fan).
+    if (!ruled)
+      for (const auto& [x, y] : selfIntersectingPairs(positions_, *tiles)) {
+        const Triangle &tx = (*tiles)[x], &ty = (*tiles)[y];
+        const bool first = flat(tx) != flat(ty) ? !flat(tx) : gridArea(tx) >= gridArea(ty);
+        ruleOut(first ? tx : ty);
+        ruled = true;
+      }
+    if (ruled) continue;
+    if (!(2.0 * strayArea(*tiles, k) < strayBefore) || !guard_.tryAdd(*tiles)) return false;
     out.insert(out.end(), tiles->begin(), tiles->end());
-    polylines.push_back(loop);
+    // The chains as a strip records them: slice k's, then slice k + 1's reversed.
+    const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
+    if (runs.size() == 2) {
+      const bool firstLower = cloud_[runs[0][0]].slice == k;
+      polylines.push_back(runs[firstLower ? 0 : 1]);
+      polylines.emplace_back(runs[firstLower ? 1 : 0].rbegin(), runs[firstLower ? 1 : 0].rend());
+    } else {
+      polylines.push_back(loop);
+    }
     return true;
   }
   return false;
@@ -1480,7 +1521,8 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
     // A fan over empty space or bone (a lobe of one slice reaching past the other's contour,
     // or a bay of one slice the other covers, tiled to a point or two across): the lobe or bay
     // capped flat instead, if that takes most of the stray area away. While polishing, and
-    // beside a bridge under a bar (fillOverhang).
+    // beside a bridge under a bar (fillOverhang); while polishing only, failing a ledge, the
+    // hole as one terrain (fillTerrain).
     if ((polishing_ || (underBar_ && strategy_.ledges)) && !inOverhang_) {
       if (const double stray = strayArea(*tiles, k);
           stray > kStrayArea &&
@@ -1660,8 +1702,9 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
 /// Stray fans, after the fact. A seam or branch whose strips stand wide over empty space or bone
 /// (strayArea: a lobe of one slice past the other's contour, tiled as a fan to a point or two
 /// across; or a bay that one slice has and the other covers) is re-filled with the lobe or bay
-/// capped flat over its own points (fillOverhang, longest ledges first), and the re-fill is kept
-/// when it takes at least half the stray area away; a fan no re-fill of its own hole mends is
+/// capped flat over its own points (fillOverhang, longest ledges first; failing any ledge, the
+/// whole hole as a terrain, fillTerrain), and the re-fill is kept when it takes at least half
+/// the stray area away; a fan no re-fill of its own hole mends is
 /// re-filled together with a neighbouring step of its slice pair, on the same terms, and failing
 /// that with the region round it on its slice pair (walls in the bone counted with the strays).
 /// Marching cubes closes such a lobe flat half a slice off; the fan stood up to several millimetres

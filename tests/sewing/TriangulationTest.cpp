@@ -131,39 +131,45 @@ TEST(MinArea, QuadPicksTheShorterDiagonalOfAFoldedQuad) {
 }
 
 TEST(MinArea, AWeightRulesTrianglesOutAndPricesTheRest) {
-  // A square: by area either diagonal does. A weight that forbids triangle (0, 1, 2) leaves
-  // the split along 1-3; one pricing (1, 2, 3) high leaves the split along 0-2; one forbidding
-  // a triangle of each split leaves none.
-  const std::vector<Vec3> pts{{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
-  FragmentContours fragment;
-  Contour c;
-  for (const Vec3& p : pts) {
-    c.points.push_back(p);
-    c.grid.push_back(p.head<2>());
-  }
-  fragment.contours.push_back(c);
-  const PointCloud cloud = makePointCloud(fragment);
+  // A square: by area either diagonal does, and on the tie the search keeps the split along
+  // 1-3, triangles (0, 1, 3) and (1, 2, 3). A weight that forbids (0, 1, 3) leaves the split
+  // along 0-2; one pricing (1, 2, 3) high does too; one forbidding a triangle of each split
+  // leaves none. The weight is asked by loop position: on the loop 1, 2, 3, 0 position triple
+  // (0, 1, 2) is triangle (1, 2, 3).
+  const PointCloud cloud = oneLoop({{0, 0}, {2, 0}, {2, 2}, {0, 2}});
   constexpr double kNever = std::numeric_limits<double>::infinity();
-  const auto split13 =
+  auto splitAlong = [](const std::vector<Triangle>& tris, PointId a, PointId b) {
+    return std::all_of(tris.begin(), tris.end(), [&](const Triangle& t) {
+      return std::find(t.begin(), t.end(), a) != t.end() &&
+             std::find(t.begin(), t.end(), b) != t.end();
+    });
+  };
+  const auto plain = minAreaTriangulation(cloud, ids(4), nullptr);
+  ASSERT_TRUE(plain);
+  EXPECT_TRUE(splitAlong(*plain, 1, 3));
+  const auto forbid013 =
       minAreaTriangulation(cloud, ids(4), nullptr, [](std::size_t i, std::size_t k, std::size_t j) {
-        return i == 0 && k == 1 && j == 2 ? kNever : 1.0;
+        return i == 0 && k == 1 && j == 3 ? kNever : 1.0;
       });
-  ASSERT_TRUE(split13);
-  for (const Triangle& t : *split13)
-    EXPECT_TRUE(std::find(t.begin(), t.end(), 1) != t.end() &&
-                std::find(t.begin(), t.end(), 3) != t.end());
-  const auto split02 =
+  ASSERT_TRUE(forbid013);
+  EXPECT_TRUE(splitAlong(*forbid013, 0, 2));
+  const auto price123 =
       minAreaTriangulation(cloud, ids(4), nullptr, [](std::size_t i, std::size_t k, std::size_t j) {
         return i == 1 && k == 2 && j == 3 ? 10.0 : 1.0;
       });
-  ASSERT_TRUE(split02);
-  for (const Triangle& t : *split02)
-    EXPECT_TRUE(std::find(t.begin(), t.end(), 0) != t.end() &&
-                std::find(t.begin(), t.end(), 2) != t.end());
+  ASSERT_TRUE(price123);
+  EXPECT_TRUE(splitAlong(*price123, 0, 2));
   EXPECT_FALSE(
       minAreaTriangulation(cloud, ids(4), nullptr, [](std::size_t i, std::size_t k, std::size_t j) {
         return (i == 0 && k == 1 && j == 2) || (i == 0 && k == 1 && j == 3) ? kNever : 1.0;
       }));
+  const std::vector<PointId> rotated{1, 2, 3, 0};
+  const auto byPosition = minAreaTriangulation(cloud, rotated, nullptr,
+                                               [](std::size_t i, std::size_t k, std::size_t j) {
+                                                 return i == 0 && k == 1 && j == 2 ? kNever : 1.0;
+                                               });
+  ASSERT_TRUE(byPosition);
+  EXPECT_TRUE(splitAlong(*byPosition, 0, 2)) << "triangle (1, 2, 3) is not used";
 }
 
 // A chain of 5 points on slice 0 (ids 0..4) under a chain of 3 on slice 1 (ids 5..7).
