@@ -779,9 +779,10 @@ class Sewer {
                     LedgeSearch search, double strayBefore = 0.0);
   /// A stray fan's hole (while polishing) tiled as one terrain over its own points: flat
   /// triangles where one slice has bone over the other's empty space, sloped ones elsewhere;
-  /// see the definition. True when it takes most of @p strayBefore away.
+  /// see the definition. True when it takes most of @p strayBefore away (the caller records the
+  /// hole's chains, as for its strips).
   bool fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
-                   std::vector<std::vector<PointId>>& polylines, double strayBefore);
+                   double strayBefore);
   /// Re-fills the seams and branches whose triangles stray (strayArea), on a clean soup, with
   /// their lobes and bays capped; see the definition.
   void polishStrayFans();
@@ -1332,21 +1333,21 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
 /// polishing calls it, on a stray fan no ledge mends (inside a saddle, once per side of each
 /// bridge tried): each search is O(n^3) in the hole's points, up to 160.
 bool Sewer::fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
-                        std::vector<std::vector<PointId>>& polylines, double strayBefore) {
+                        double strayBefore) {
   constexpr std::size_t kMostPoints = 160;  // 0.68 M candidate triangles
   constexpr int kSearches = 8;
   constexpr double kStrayCost = 4.0;
   constexpr double kNever = std::numeric_limits<double>::infinity();
   const std::size_t n = loop.size();
   if (n < 3 || n > kMostPoints) return false;
-  double twiceArea = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 &p = cloud_[loop[i]].grid, &q = cloud_[loop[(i + 1) % n]].grid;
-    twiceArea += p.x() * q.y() - q.x() * p.y();
-  }
-  const int turn = twiceArea > 0 ? 1 : twiceArea < 0 ? -1 : 0;
+  std::vector<Vec2> projected;
+  projected.reserve(n);
+  for (PointId v : loop) projected.push_back(cloud_[v].grid);
+  const double loopArea = signedArea(projected);
+  const int turn = loopArea > 0 ? 1 : loopArea < 0 ? -1 : 0;
   const auto flat = [&](const Triangle& t) {
-    return cloud_[t[0]].slice == cloud_[t[1]].slice && cloud_[t[1]].slice == cloud_[t[2]].slice;
+    const auto [lo, hi] = sliceRange(cloud_, t);
+    return lo == hi;
   };
   // What each candidate is, found once (the searches differ only in what is ruled out):
   // 0 not yet looked at, 1 plain, 2 priced kStrayCost times, 3 never used.
@@ -1411,15 +1412,6 @@ bool Sewer::fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Tri
     if (ruled) continue;
     if (!(2.0 * strayArea(*tiles, k) < strayBefore) || !guard_.tryAdd(*tiles)) return false;
     out.insert(out.end(), tiles->begin(), tiles->end());
-    // The chains as a strip records them: slice k's, then slice k + 1's reversed.
-    const std::vector<std::vector<PointId>> runs = sliceRuns(cloud_, loop);
-    if (runs.size() == 2) {
-      const bool firstLower = cloud_[runs[0][0]].slice == k;
-      polylines.push_back(runs[firstLower ? 0 : 1]);
-      polylines.emplace_back(runs[firstLower ? 1 : 0].rbegin(), runs[firstLower ? 1 : 0].rend());
-    } else {
-      polylines.push_back(loop);
-    }
     return true;
   }
   return false;
@@ -1524,11 +1516,15 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
     // beside a bridge under a bar (fillOverhang); while polishing only, failing a ledge, the
     // hole as one terrain (fillTerrain).
     if ((polishing_ || (underBar_ && strategy_.ledges)) && !inOverhang_) {
-      if (const double stray = strayArea(*tiles, k);
-          stray > kStrayArea &&
-          (fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray) ||
-           (polishing_ && fillTerrain(loop, k, out, polylines, stray))))
-        return true;
+      if (const double stray = strayArea(*tiles, k); stray > kStrayArea) {
+        if (fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray))
+          return true;
+        if (polishing_ && fillTerrain(loop, k, out, stray)) {
+          polylines.push_back(lower);
+          polylines.push_back(std::move(upper));
+          return true;
+        }
+      }
     }
     if (!guard_.tryAdd(*tiles)) return false;
     out.insert(out.end(), tiles->begin(), tiles->end());
