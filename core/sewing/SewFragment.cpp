@@ -1741,7 +1741,7 @@ void Sewer::polishStrayFans() {
   using Measure = std::function<double(std::span<const Triangle>)>;
   auto refill = [&](const std::vector<std::size_t>& taken, std::size_t primary, int k,
                     const std::vector<PointId>* jobLoop, const Measure& measure,
-                    bool joinLoops = false) {
+                    bool joinLoops = false, bool joinsCaps = false) {
     std::vector<Triangle> old;
     old.reserve(taken.size());
     for (std::size_t t : taken) old.push_back(result_.soup.triangles[t]);
@@ -1762,17 +1762,28 @@ void Sewer::polishStrayFans() {
     // disk or an annulus mostly), and so must the re-fill: two disks apart replaced by one
     // annulus add a handle to the surface (002 label 13 went from a sphere to a torus), and a
     // disk put in for a disk with a handle takes one away (abdomen-ct label 1), changes nothing
-    // in the CT asked for. A step's own hole with one loop is the job's, and is taken as it is.
+    // in the CT asked for. The one exception is a region with walls facing into the pair apart
+    // from the fan (@p joinsCaps, region): there the CT does ask for it. Each wall stands
+    // between bone on both slices; the surface it closed off and the fan's are joined through
+    // the pair's bone, so the pieces taken (each planar: Euler characteristic 2 x pieces -
+    // loops) become one, with a handle more for each piece past the first (abdomen-ct labels 2
+    // and 4, Euler characteristic -22 to -24 and -20 to -22; their area drops, as the walls go).
+    // A step's own hole with one loop is the job's, and is taken as it is.
     const bool own = taken.size() == result_.steps[primary].end - result_.steps[primary].begin;
     const long euler = eulerCharacteristic(old);  // 1 for a disk, 0 for an annulus
     std::optional<std::vector<std::vector<PointId>>> loops;
     if (!loop && joinLoops) loops = boundaryLoops(old);
     const bool joining = !loop && loops && loops->size() >= 2 && loops->size() <= kJoinedLoops;
     const long boundaries = loop ? 1 : loops ? static_cast<long>(loops->size()) : 0;
-    if ((!own || joining) && !(boundaries >= 1 && euler == 2 - boundaries)) return false;
+    long parts = 1;
     if (joining) {
       const std::vector<std::size_t> component = componentLabels(old.size(), buildEdgeTable(old));
-      if (*std::max_element(component.begin(), component.end()) != 0) return false;
+      parts = static_cast<long>(*std::max_element(component.begin(), component.end())) + 1;
+    }
+    if (parts > 1 && !joinsCaps) return false;
+    if ((!own || joining) && !(boundaries >= 1 && euler == 2 * parts - boundaries)) return false;
+    // (The re-fill, below, is one piece: Euler characteristic 2 - loops.)
+    if (joining) {
       std::vector<PointId> joined = (*loops)[0];
       bool ok = true;
       for (std::size_t i = 1; i < loops->size() && ok; ++i)
@@ -1812,7 +1823,7 @@ void Sewer::polishStrayFans() {
     // The re-fill's border must be the loop, less the slits it walks both ways (a joining rung):
     // anything else would change what the rest of the soup is sewn to.
     if (!filled || 2.0 * measure(fill) >= before || !loopRuns(*loop, boundaryHalfEdges(fill)) ||
-        (joining && eulerCharacteristic(fill) != euler)) {
+        (joining && eulerCharacteristic(fill) != 2 - boundaries)) {
       if (filled) guard_.remove(fill);
       guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
       for (auto& [pair, index] : indexBefore) slabIndex_[pair] = std::move(index);
@@ -1867,28 +1878,48 @@ void Sewer::polishStrayFans() {
     const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
     return insideSlice(c, j - 1) && insideSlice(c, j) && insideSlice(c, j + 1);
   };
+  // A flat triangle on slice k or k + 1 that faces into the slice pair, with bone on both
+  // slices at its centroid: a wall between the two slices' bone (the cap of a lobe of slice k
+  // under bone on slice k + 1, or the reverse). Index space: counter-clockwise faces +k.
+  auto facesBone = [&](const Triangle& t, int k) {
+    const int j = cloud_[t[0]].slice;
+    if (cloud_[t[1]].slice != j || cloud_[t[2]].slice != j || (j != k && j != k + 1)) return false;
+    const int o = orient2d(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid);
+    if (j + o != k && j + o != k + 1) return false;
+    const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
+    return insideSlice(c, j) && insideSlice(c, j + o);
+  };
   // The fan and what lies round it on its slice pair, when neither its hole nor it with a
-  // neighbour has an honest tiling: every triangle of the pair (or flat on one of its slices)
-  // whose centroid lies within the fan's extent, as far as they connect to the fan. There the
-  // fan's true partner may lie in a hole apart from it, capped flat under the bone (abdomen-ct
-  // label 4: a lobe of slice 35 closed flat, with slice 36's chain over it fanned to one point).
+  // neighbour has an honest tiling: every triangle of the pair (or flat on one of its slices and
+  // a wall in the bone) whose centroid lies within the fan's extent, as far as they connect to
+  // the fan; and the walls facing into the pair there (facesBone) with what connects to them,
+  // connected to the fan or not. There the fan's true partner may lie in a hole apart from it,
+  // capped flat under the bone: on abdomen-ct label 4 the top of slice 35 was capped under slice
+  // 36's bone (29 points, tiled with slice pair 34-35 only) while slice 36's rim over it was
+  // fanned to a chain of slice 35 further down (5.40 mm from marching cubes; 3.85 re-filled).
+  // regionHasCaps says whether such a wall apart from the fan was taken.
+  bool regionHasCaps = false;
   auto region = [&](std::size_t s, int k) {
+    regionHasCaps = false;
     Vec2 lo(HUGE_VAL, HUGE_VAL), hi(-HUGE_VAL, -HUGE_VAL);
     for (std::size_t t = result_.steps[s].begin; t < result_.steps[s].end; ++t)
       for (PointId v : result_.soup.triangles[t]) {
         lo = lo.cwiseMin(cloud_[v].grid);
         hi = hi.cwiseMax(cloud_[v].grid);
       }
-    std::vector<char> candidate(drop.size(), 0);
+    std::vector<char> candidate(drop.size(), 0), seed(drop.size(), 0);
     for (std::size_t t = 0; t < drop.size(); ++t) {
       if (drop[t]) continue;
       const Triangle& tri = result_.soup.triangles[t];
       const auto [a, b] = sliceRange(cloud_, tri);
       // Flat ones only where they are walls in the bone: a cap that closes a ledge or a bay
-      // belongs to the surface, on whichever side of its slice that lies.
-      if (a < k || b > k + 1 || (a == b && !buried(tri))) continue;
+      // belongs to the surface, on whichever side of its slice that lies. A wall facing into
+      // the pair is taken even where it does not connect to the fan (a seed).
+      const bool wall = a == b && facesBone(tri, k);
+      if (a < k || b > k + 1 || (a == b && !buried(tri) && !wall)) continue;
       const Vec2 c = (cloud_[tri[0]].grid + cloud_[tri[1]].grid + cloud_[tri[2]].grid) / 3.0;
       candidate[t] = c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y();
+      seed[t] = candidate[t] && wall;
     }
     std::map<std::pair<PointId, PointId>, std::vector<std::size_t>> byEdge;
     for (std::size_t t = 0; t < drop.size(); ++t)
@@ -1903,18 +1934,29 @@ void Sewer::polishStrayFans() {
       taken.push_back(t);
       stack.push_back(t);
     }
-    while (!stack.empty()) {
-      const Triangle tri = result_.soup.triangles[stack.back()];
-      stack.pop_back();
-      for (int e = 0; e < 3; ++e)
-        if (auto it = byEdge.find(std::minmax(tri[e], tri[(e + 1) % 3])); it != byEdge.end())
-          for (std::size_t u : it->second)
-            if (candidate[u]) {
-              candidate[u] = 0;
-              taken.push_back(u);
-              stack.push_back(u);
-            }
-    }
+    auto grow = [&] {
+      while (!stack.empty()) {
+        const Triangle tri = result_.soup.triangles[stack.back()];
+        stack.pop_back();
+        for (int e = 0; e < 3; ++e)
+          if (auto it = byEdge.find(std::minmax(tri[e], tri[(e + 1) % 3])); it != byEdge.end())
+            for (std::size_t u : it->second)
+              if (candidate[u]) {
+                candidate[u] = 0;
+                taken.push_back(u);
+                stack.push_back(u);
+              }
+      }
+    };
+    grow();
+    for (std::size_t t = 0; t < seed.size(); ++t)
+      if (seed[t] && candidate[t]) {
+        candidate[t] = 0;
+        taken.push_back(t);
+        stack.push_back(t);
+        grow();
+        regionHasCaps = true;
+      }
     return taken;
   };
   for (std::size_t s = 0; s < steps; ++s) {
@@ -1937,10 +1979,11 @@ void Sewer::polishStrayFans() {
     const Measure dishonest = [&](std::span<const Triangle> tris) {
       double area = strayArea(tris, *k);
       for (const Triangle& t : tris)
-        if (buried(t)) area += gridArea(t);
+        if (buried(t) || facesBone(t, *k)) area += gridArea(t);
       return area;
     };
-    refill(region(s, *k), s, *k, nullptr, dishonest, true);
+    const std::vector<std::size_t> around = region(s, *k);
+    refill(around, s, *k, nullptr, dishonest, true, regionHasCaps);
   }
   polishing_ = false;
   if (replaced == 0) return;

@@ -200,12 +200,18 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
                                          spacing[2] * spacing[2]))
           << "one voxel diagonal";
     }
-    if (m.contours().label == 2 && m.contours().piece == 0) {
-      // Its worst fan (slices 9-10: from a notch of slice 10 over a bay of slice 9 that slice 10
-      // covers) stood 6.56 mm from marching cubes until the polish tiled such holes as terrains
-      // with the bay's ceiling flat (4.82 mm, 2026-12-21): within the voxel diagonal. Its Euler
-      // characteristic is -22 before and after (the CGAL meshcheck agrees).
-      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -22);
+    if ((m.contours().label == 2 || m.contours().label == 4) && m.contours().piece == 0) {
+      // Label 2's worst fan (slices 9-10: from a notch of slice 10 over a bay of slice 9 that
+      // slice 10 covers) stood 6.56 mm from marching cubes until the polish tiled such holes as
+      // terrains with the bay's ceiling flat (4.82 mm, 2026-12-21). Label 4's (slices 35-36:
+      // slice 36's rim fanned to a chain of slice 35 while the top of slice 35 under it was
+      // capped flat, a wall in the bone) stood 5.40 mm away until the region re-fill took such
+      // walls apart from the fan (3.85 mm, 2026-12-21). Both within the voxel diagonal. Each
+      // gained a handle where those walls had cut the two slices' bone apart: Euler
+      // characteristic -22 to -24 and -20 to -22 (the CGAL meshcheck agrees), their areas
+      // smaller.
+      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles),
+                m.contours().label == 2 ? -24 : -22);
       const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
       const DistanceReport d = surfaceDistance({positionsOf(m.cloud()), m.sewing().soup.triangles},
                                                {mc.positions, mc.triangles});
