@@ -1702,7 +1702,8 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
 /// whole hole as a terrain, fillTerrain), and the re-fill is kept when it takes at least half
 /// the stray area away; a fan no re-fill of its own hole mends is
 /// re-filled together with a neighbouring step of its slice pair, on the same terms, and failing
-/// that with the region round it on its slice pair (walls in the bone counted with the strays).
+/// that with the region round it on its slice pair (walls in the bone counted with the strays;
+/// walls and stray triangles apart from the fan taken too, at the cost of a handle each).
 /// Marching cubes closes such a lobe flat half a slice off; the fan stood up to several millimetres
 /// from it (pelvis 001 label 1, 002 label 1). It runs on a clean soup, one hole at a time, so a
 /// re-fill changes nothing outside its hole: the same boundary loop, its crossings
@@ -1741,7 +1742,7 @@ void Sewer::polishStrayFans() {
   using Measure = std::function<double(std::span<const Triangle>)>;
   auto refill = [&](const std::vector<std::size_t>& taken, std::size_t primary, int k,
                     const std::vector<PointId>* jobLoop, const Measure& measure,
-                    bool joinLoops = false, bool joinsCaps = false) {
+                    bool joinLoops = false, std::size_t seedPieces = 0) {
     std::vector<Triangle> old;
     old.reserve(taken.size());
     for (std::size_t t : taken) old.push_back(result_.soup.triangles[t]);
@@ -1762,13 +1763,14 @@ void Sewer::polishStrayFans() {
     // disk or an annulus mostly), and so must the re-fill: two disks apart replaced by one
     // annulus add a handle to the surface (002 label 13 went from a sphere to a torus), and a
     // disk put in for a disk with a handle takes one away (abdomen-ct label 1), changes nothing
-    // in the CT asked for. The one exception is a region with walls facing into the pair apart
-    // from the fan (@p joinsCaps, region): there the CT does ask for it. Each wall stands
-    // between bone on both slices; the surface it closed off and the fan's are joined through
-    // the pair's bone, so the pieces taken (each planar: Euler characteristic 2 x pieces -
-    // loops) become one, with a handle more for each piece past the first (abdomen-ct labels 2
-    // and 4, Euler characteristic -22 to -24 and -20 to -22; their area drops, as the walls go).
-    // A step's own hole with one loop is the job's, and is taken as it is.
+    // in the CT asked for. The one exception is a region that took @p seedPieces pieces apart
+    // from the fan (region: walls facing into the pair, and stray triangles of the pair, within
+    // the fan's extent): each stands where both slices have bone or neither, so it is no more
+    // the surface than the fan is, and the fan (one piece) and they (each planar: Euler
+    // characteristic 2 x pieces - loops in all) are re-filled as one piece, with a handle more
+    // for each seed piece. Pelvis 001's sacrum with --tolerance 0.43 went from -20 to -22 so,
+    // towards the -24 of its full-resolution mesh, and its area from 51 465 to 49 280 mm²
+    // (47 543 at full resolution). A step's own hole with one loop is the job's, taken as it is.
     const bool own = taken.size() == result_.steps[primary].end - result_.steps[primary].begin;
     const long euler = eulerCharacteristic(old);  // 1 for a disk, 0 for an annulus
     std::optional<std::vector<std::vector<PointId>>> loops;
@@ -1780,7 +1782,7 @@ void Sewer::polishStrayFans() {
       const std::vector<std::size_t> component = componentLabels(old.size(), buildEdgeTable(old));
       parts = static_cast<long>(*std::max_element(component.begin(), component.end())) + 1;
     }
-    if (parts > 1 && !joinsCaps) return false;
+    if (parts != 1 + static_cast<long>(joining ? seedPieces : 0)) return false;
     if ((!own || joining) && !(boundaries >= 1 && euler == 2 * parts - boundaries)) return false;
     // (The re-fill, below, is one piece: Euler characteristic 2 - loops.)
     if (joining) {
@@ -1885,22 +1887,24 @@ void Sewer::polishStrayFans() {
     const int j = cloud_[t[0]].slice;
     if (cloud_[t[1]].slice != j || cloud_[t[2]].slice != j || (j != k && j != k + 1)) return false;
     const int o = orient2d(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid);
-    if (j + o != k && j + o != k + 1) return false;
+    if (o == 0 || (j + o != k && j + o != k + 1)) return false;
     const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
     return insideSlice(c, j) && insideSlice(c, j + o);
   };
   // The fan and what lies round it on its slice pair, when neither its hole nor it with a
   // neighbour has an honest tiling: every triangle of the pair (or flat on one of its slices and
   // a wall in the bone) whose centroid lies within the fan's extent, as far as they connect to
-  // the fan; and the walls facing into the pair there (facesBone) with what connects to them,
-  // connected to the fan or not. There the fan's true partner may lie in a hole apart from it,
-  // capped flat under the bone: on abdomen-ct label 4 the top of slice 35 was capped under slice
-  // 36's bone (29 points, tiled with slice pair 34-35 only) while slice 36's rim over it was
-  // fanned to a chain of slice 35 further down (5.40 mm from marching cubes; 3.85 re-filled).
-  // regionHasCaps says whether such a wall apart from the fan was taken.
-  bool regionHasCaps = false;
+  // the fan; and, connected to the fan or not, the seeds there, walls facing into the pair
+  // (facesBone) and stray triangles of the pair, with what connects to them (seedPieces counts
+  // the pieces so taken apart from the fan). There the fan's true partner may lie in a hole
+  // apart from it: on abdomen-ct label 4 the top of slice 35 was capped flat under slice 36's
+  // bone (29 points, tiled with slice pair 34-35 only) while slice 36's rim over it was fanned
+  // to a chain of slice 35 further down (5.40 mm from marching cubes; 3.85 re-filled); on label
+  // 5 slice 88's rim round bone both slices have was fanned to an island of slice 87 a voxel
+  // wide, and slice 87's contour there to one point of slice 88 (6.03 mm; 4.91 re-filled).
+  std::size_t seedPieces = 0;
   auto region = [&](std::size_t s, int k) {
-    regionHasCaps = false;
+    seedPieces = 0;
     Vec2 lo(HUGE_VAL, HUGE_VAL), hi(-HUGE_VAL, -HUGE_VAL);
     for (std::size_t t = result_.steps[s].begin; t < result_.steps[s].end; ++t)
       for (PointId v : result_.soup.triangles[t]) {
@@ -1913,13 +1917,12 @@ void Sewer::polishStrayFans() {
       const Triangle& tri = result_.soup.triangles[t];
       const auto [a, b] = sliceRange(cloud_, tri);
       // Flat ones only where they are walls in the bone: a cap that closes a ledge or a bay
-      // belongs to the surface, on whichever side of its slice that lies. A wall facing into
-      // the pair is taken even where it does not connect to the fan (a seed).
+      // belongs to the surface, on whichever side of its slice that lies.
       const bool wall = a == b && facesBone(tri, k);
       if (a < k || b > k + 1 || (a == b && !buried(tri) && !wall)) continue;
       const Vec2 c = (cloud_[tri[0]].grid + cloud_[tri[1]].grid + cloud_[tri[2]].grid) / 3.0;
       candidate[t] = c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y();
-      seed[t] = candidate[t] && wall;
+      seed[t] = candidate[t] && (wall || (a != b && strays(tri, k)));
     }
     std::map<std::pair<PointId, PointId>, std::vector<std::size_t>> byEdge;
     for (std::size_t t = 0; t < drop.size(); ++t)
@@ -1955,7 +1958,7 @@ void Sewer::polishStrayFans() {
         taken.push_back(t);
         stack.push_back(t);
         grow();
-        regionHasCaps = true;
+        ++seedPieces;
       }
     return taken;
   };
@@ -1983,7 +1986,7 @@ void Sewer::polishStrayFans() {
       return area;
     };
     const std::vector<std::size_t> around = region(s, *k);
-    refill(around, s, *k, nullptr, dishonest, true, regionHasCaps);
+    refill(around, s, *k, nullptr, dishonest, true, seedPieces);
   }
   polishing_ = false;
   if (replaced == 0) return;

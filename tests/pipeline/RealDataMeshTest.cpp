@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 namespace fm {
 namespace {
@@ -143,9 +144,10 @@ TEST_P(PelvisMeshSimplified, EveryLargePieceStaysValidAndNearMarchingCubes) {
         surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
     std::printf("%s simplified label %2d: %zu triangles, Hausdorff %.2f mm (diagonal %.2f)\n",
                 GetParam().c_str(), label, r.triangles, d.hausdorffMm, diagonal);
-    EXPECT_LE(d.hausdorffMm, GetParam() == "001" && label == 1 ? 10.0 : diagonal);
+    EXPECT_LE(d.hausdorffMm, GetParam() == "001" && label == 1 ? 6.0 : diagonal);
   }
-  // Measured (2026-12-18): 001 label 1 8.5 mm, its other large pieces 1.0-1.3 mm (diagonal
+  // Measured (2026-12-18): 001 label 1 8.5 mm (5.67 since the region re-fill's seeds,
+  // 2026-12-21), its other large pieces 1.0-1.3 mm (diagonal
   // 1.58 mm); 002 0.66-0.95 mm (1.33 mm); about 8.5 times fewer triangles than marching cubes.
   EXPECT_GE(large, 4u);
   EXPECT_LT(5 * triangles, mcTriangles);
@@ -165,6 +167,8 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
   ASSERT_GE(pipeline.pieces().size(), 10u);
   const auto spacing = pipeline.labels()->GetSpacing();
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
+  const double diagonal =
+      std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
   std::size_t large = 0, closed = 0, valid = 0, single = 0, flatDropped = 0;
   for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
     const FragmentMesher& m = *pipeline.pieces()[i];
@@ -184,53 +188,32 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     // Clean by the sewing's own test, not only the least defective of its strategies: label 1
     // kept 2 crossing pairs or pinched vertices in every plain strategy until the seam fallback.
     EXPECT_EQ(m.sewing().counts.unrepaired, 0u);
-    if (m.contours().label == 1 && m.contours().piece == 0) {
-      // Its fans stood up to 5.94 mm from marching cubes until the stray-fan polish re-filled
-      // them with their neighbours and the walls in the bone round them (4.91 mm, 2026-12-20;
-      // 4.92 with regions of three and four loops; 4.97 with the terrains, 2026-12-21):
-      // within the voxel diagonal (5.20 mm), as issue 5 asks of every piece. Re-filled without
-      // changing its topology: its Euler characteristic was -66 before and is still (the CGAL
-      // meshcheck agrees); a re-fill that took a handle away made it -64.
-      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -66);
-      const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
-      const std::vector<Vec3> ours = positionsOf(m.cloud());
-      const DistanceReport d =
-          surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
-      EXPECT_LE(d.hausdorffMm, std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] +
-                                         spacing[2] * spacing[2]))
-          << "one voxel diagonal";
-    }
-    if ((m.contours().label == 2 || m.contours().label == 4) && m.contours().piece == 0) {
-      // Label 2's worst fan (slices 9-10: from a notch of slice 10 over a bay of slice 9 that
-      // slice 10 covers) stood 6.56 mm from marching cubes until the polish tiled such holes as
-      // terrains with the bay's ceiling flat (4.82 mm, 2026-12-21). Label 4's (slices 35-36:
-      // slice 36's rim fanned to a chain of slice 35 while the top of slice 35 under it was
-      // capped flat, a wall in the bone) stood 5.40 mm away until the region re-fill took such
-      // walls apart from the fan (3.85 mm, 2026-12-21). Both within the voxel diagonal. Each
-      // gained a handle where those walls had cut the two slices' bone apart: Euler
-      // characteristic -22 to -24 and -20 to -22 (the CGAL meshcheck agrees), their areas
-      // smaller.
-      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles),
-                m.contours().label == 2 ? -24 : -22);
-      const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
-      const DistanceReport d = surfaceDistance({positionsOf(m.cloud()), m.sewing().soup.triangles},
-                                               {mc.positions, mc.triangles});
-      EXPECT_LE(d.hausdorffMm, std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] +
-                                         spacing[2] * spacing[2]))
-          << "one voxel diagonal";
+    // Issue 5's acceptance, every large piece: within one voxel diagonal (5.20 mm) of marching
+    // cubes on the slice-filled mask. Measured 2026-12-21: at most 4.91 mm (label 5).
+    // Label 1's fans stood up to 5.94 mm away until the stray-fan polish re-filled them with
+    // their neighbours and the walls in the bone round them (4.91 mm, 2026-12-20; 4.97 with the
+    // terrains; 4.79 with seeds). Label 2's worst fan (slices 9-10: from a notch of slice 10 over
+    // a bay of slice 9 that slice 10 covers) stood 6.56 mm away until the polish tiled such
+    // holes as terrains (4.82 mm). Label 4's (slices 35-36: slice 36's rim fanned to a chain of
+    // slice 35 while the top of slice 35 under it was capped flat under slice 36's bone) stood
+    // 5.40 mm away, and label 5's (slices 87-88: slice 88's rim round bone both slices have,
+    // fanned to an island of slice 87) 6.03 mm, until the region re-fill took the walls and
+    // stray triangles apart from the fan (3.85 and 4.91 mm, 2026-12-21).
+    const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
+    const DistanceReport d = surfaceDistance({positionsOf(m.cloud()), m.sewing().soup.triangles},
+                                             {mc.positions, mc.triangles});
+    EXPECT_LE(d.hausdorffMm, diagonal) << "one voxel diagonal";
+    // Each re-fill with seeds adds a handle per seed piece (the fan and they were apart): the
+    // Euler characteristics of labels 1, 2, 4 and 5 went from -66, -22, -20, -40 (2026-12-20)
+    // to -70, -26, -22, -42 (the CGAL meshcheck agrees), and a change here is a change of
+    // topology. A re-fill that took a handle away from label 1 once made it -64.
+    if (m.contours().piece == 0) {
+      const std::map<int, long> euler{{1, -70}, {2, -26}, {4, -22}, {5, -42}};
+      if (auto it = euler.find(m.contours().label); it != euler.end()) {
+        EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), it->second);
+      }
     }
     if (m.contours().label == 5 && m.contours().piece == 0) {
-      // Its worst fan (slices 73-74, one point to a chain 15 mm away) stood 6.24 mm from
-      // marching cubes until the polish re-filled regions of three boundary loops (6.00 mm,
-      // 2026-12-20; its Euler characteristic -40 before and after, the CGAL meshcheck agrees).
-      // Since the terrain re-fills (2026-12-21) its worst point, a bridge over empty space on
-      // slices 87-88, is 6.03 mm: two of its fans (slices 73-74 and 81-82) are terrains now,
-      // and the polish after them chose differently there.
-      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -40);
-      const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
-      const DistanceReport d = surfaceDistance({positionsOf(m.cloud()), m.sewing().soup.triangles},
-                                               {mc.positions, mc.triangles});
-      EXPECT_LE(d.hausdorffMm, 6.15);
       // Its third run, the second strategy's first, was sewn ahead during its second: the same
       // as sewn in turn.
       EXPECT_EQ(m.sewing().counts.strategiesRun, 3);
