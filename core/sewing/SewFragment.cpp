@@ -1703,7 +1703,7 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
 /// the stray area away; a fan no re-fill of its own hole mends is
 /// re-filled together with a neighbouring step of its slice pair, on the same terms, and failing
 /// that with the region round it on its slice pair (walls in the bone counted with the strays;
-/// walls and stray triangles apart from the fan taken too, at the cost of a handle each).
+/// walls and stray triangles apart from the fan taken too, a handle for each piece of them).
 /// Marching cubes closes such a lobe flat half a slice off; the fan stood up to several millimetres
 /// from it (pelvis 001 label 1, 002 label 1). It runs on a clean soup, one hole at a time, so a
 /// re-fill changes nothing outside its hole: the same boundary loop, its crossings
@@ -1765,9 +1765,10 @@ void Sewer::polishStrayFans() {
     // disk put in for a disk with a handle takes one away (abdomen-ct label 1), changes nothing
     // in the CT asked for. The one exception is a region that took @p seedPieces pieces apart
     // from the fan (region: walls facing into the pair, and stray triangles of the pair, within
-    // the fan's extent): each stands where both slices have bone or neither, so it is no more
-    // the surface than the fan is, and the fan (one piece) and they (each planar: Euler
-    // characteristic 2 x pieces - loops in all) are re-filled as one piece, with a handle more
+    // the fan's extent, with what connects to them): each seed triangle stands, at its
+    // centroid, where both slices have bone or neither, so it is no more the surface than the
+    // fan is, and the fan (one piece) and they (each planar: Euler characteristic
+    // 2 x pieces - loops in all) are re-filled as one piece, with a handle more on the surface
     // for each seed piece. Pelvis 001's sacrum with --tolerance 0.43 went from -20 to -22 so,
     // towards the -24 of its full-resolution mesh, and its area from 51 465 to 49 280 mm²
     // (47 543 at full resolution). A step's own hole with one loop is the job's, taken as it is.
@@ -1782,9 +1783,11 @@ void Sewer::polishStrayFans() {
       const std::vector<std::size_t> component = componentLabels(old.size(), buildEdgeTable(old));
       parts = static_cast<long>(*std::max_element(component.begin(), component.end())) + 1;
     }
-    if (parts != 1 + static_cast<long>(joining ? seedPieces : 0)) return false;
+    // Seed pieces apart from the fan leave a loop each: one loop in all is no such region.
+    if ((!joining && seedPieces > 0) || parts != 1 + static_cast<long>(joining ? seedPieces : 0))
+      return false;
     if ((!own || joining) && !(boundaries >= 1 && euler == 2 * parts - boundaries)) return false;
-    // (The re-fill, below, is one piece: Euler characteristic 2 - loops.)
+    // (The re-fill, below, must have Euler characteristic 2 - loops when joining.)
     if (joining) {
       std::vector<PointId> joined = (*loops)[0];
       bool ok = true;

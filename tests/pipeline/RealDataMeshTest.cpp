@@ -169,10 +169,11 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
   const double diagonal =
       std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
-  std::size_t large = 0, closed = 0, valid = 0, single = 0, flatDropped = 0;
+  std::size_t large = 0, closed = 0, valid = 0, single = 0, flatDropped = 0, pinned = 0;
   for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
     const FragmentMesher& m = *pipeline.pieces()[i];
-    SCOPED_TRACE("label " + std::to_string(m.contours().label));
+    SCOPED_TRACE("label " + std::to_string(m.contours().label) + " piece " +
+                 std::to_string(m.contours().piece));
     const MeshReport& r = m.report();
     EXPECT_EQ(r.verticesOffContours, 0u);
     EXPECT_EQ(r.degenerate, 0u);
@@ -194,10 +195,10 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     // their neighbours and the walls in the bone round them (4.91 mm, 2026-12-20; 4.97 with the
     // terrains; 4.79 with seeds). Label 2's worst fan (slices 9-10: from a notch of slice 10 over
     // a bay of slice 9 that slice 10 covers) stood 6.56 mm away until the polish tiled such
-    // holes as terrains (4.82 mm). Label 4's (slices 35-36: slice 36's rim fanned to a chain of
-    // slice 35 while the top of slice 35 under it was capped flat under slice 36's bone) stood
-    // 5.40 mm away, and label 5's (slices 87-88: slice 88's rim round bone both slices have,
-    // fanned to an island of slice 87) 6.03 mm, until the region re-fill took the walls and
+    // holes as terrains (4.82 mm; 4.81 with seeds). Label 4's (slices 35-36: slice 36's rim fanned
+    // to a chain of slice 35 while the top of slice 35 under it was capped flat under slice 36's
+    // bone) stood 5.40 mm away, and label 5's (slices 87-88: slice 88's rim round bone both slices
+    // have, fanned to an island of slice 87) 6.03 mm, until the region re-fill took the walls and
     // stray triangles apart from the fan (3.85 and 4.91 mm, 2026-12-21).
     const McSurface mc = marchingCubesOfOuterContours(pipeline.mask(i), m.cloud().frame);
     const DistanceReport d = surfaceDistance({positionsOf(m.cloud()), m.sewing().soup.triangles},
@@ -211,6 +212,7 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
       const std::map<int, long> euler{{1, -70}, {2, -26}, {4, -22}, {5, -42}};
       if (auto it = euler.find(m.contours().label); it != euler.end()) {
         EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), it->second);
+        ++pinned;
       }
     }
     if (m.contours().label == 5 && m.contours().piece == 0) {
@@ -238,6 +240,7 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
       "pieces dropped\n",
       large, closed, valid, single, flatDropped);
   EXPECT_GE(large, 15u);
+  EXPECT_EQ(pinned, 4u);
   EXPECT_EQ(valid, large);
   EXPECT_EQ(single, large);
 }
