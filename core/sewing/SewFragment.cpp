@@ -192,12 +192,16 @@ bool strictlyInsideGrid(const PointCloud& cloud, const Vec2& p, std::span<const 
   return insideGrid(cloud, p, polygon);
 }
 
+/// The centroid of @p t in grid coordinates (where the region tests look).
+Vec2 gridCentroid(const PointCloud& cloud, const Triangle& t) {
+  return (cloud[t[0]].grid + cloud[t[1]].grid + cloud[t[2]].grid) / 3.0;
+}
+
 /// A point strictly inside a contour: the centroid of its first ear.
 std::optional<Vec2> interiorPoint(const PointCloud& cloud, std::span<const PointId> contour) {
   const auto ears = earClip(cloud, contour);
   if (!ears || ears->empty()) return std::nullopt;
-  const Triangle& t = ears->front();
-  return (cloud[t[0]].grid + cloud[t[1]].grid + cloud[t[2]].grid) / 3.0;
+  return gridCentroid(cloud, ears->front());
 }
 
 /// Whether the regions of two contours of adjacent slices overlap in projection, touching at
@@ -373,7 +377,7 @@ bool strays(const PointCloud& cloud, const PreparedPatches& prep, const Triangle
     if (p.slice != q.slice) rung = std::max(rung, (p.grid - q.grid).norm());
   }
   if (rung <= kWideRung) return false;
-  const Vec2 c = (cloud[t[0]].grid + cloud[t[1]].grid + cloud[t[2]].grid) / 3.0;
+  const Vec2 c = gridCentroid(cloud, t);
   return insideSlice(cloud, prep, c, k) == insideSlice(cloud, prep, c, k + 1);
 }
 
@@ -1357,7 +1361,7 @@ bool Sewer::fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Tri
     const Triangle t{loop[i], loop[m], loop[j]};
     const int o = orient2d(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid);
     if (!flat(t)) return (turn != 0 && o == -turn) || strays(t, k) ? 2 : 1;
-    const Vec2 centroid = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
+    const Vec2 centroid = gridCentroid(cloud_, t);
     const bool below = insideSlice(centroid, k), above = insideSlice(centroid, k + 1);
     if (below == above) return 3;
     return o == (below ? 1 : -1) ? 1 : 3;
@@ -1783,9 +1787,8 @@ void Sewer::polishStrayFans() {
       const std::vector<std::size_t> component = componentLabels(old.size(), buildEdgeTable(old));
       parts = static_cast<long>(*std::max_element(component.begin(), component.end())) + 1;
     }
-    // Seed pieces apart from the fan leave a loop each: one loop in all is no such region.
-    if ((!joining && seedPieces > 0) || parts != 1 + static_cast<long>(joining ? seedPieces : 0))
-      return false;
+    // Only the pieces the seeds started (one loop in all, parts is 1: no seed piece allowed).
+    if (parts != 1 + static_cast<long>(seedPieces)) return false;
     if ((!own || joining) && !(boundaries >= 1 && euler == 2 * parts - boundaries)) return false;
     // (The re-fill, below, must have Euler characteristic 2 - loops when joining.)
     if (joining) {
@@ -1880,7 +1883,7 @@ void Sewer::polishStrayFans() {
   auto buried = [&](const Triangle& t) {
     const int j = cloud_[t[0]].slice;
     if (cloud_[t[1]].slice != j || cloud_[t[2]].slice != j) return false;
-    const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
+    const Vec2 c = gridCentroid(cloud_, t);
     return insideSlice(c, j - 1) && insideSlice(c, j) && insideSlice(c, j + 1);
   };
   // A flat triangle on slice k or k + 1 that faces into the slice pair, with bone on both
@@ -1891,7 +1894,7 @@ void Sewer::polishStrayFans() {
     if (cloud_[t[1]].slice != j || cloud_[t[2]].slice != j || (j != k && j != k + 1)) return false;
     const int o = orient2d(cloud_[t[0]].grid, cloud_[t[1]].grid, cloud_[t[2]].grid);
     if (o == 0 || (j + o != k && j + o != k + 1)) return false;
-    const Vec2 c = (cloud_[t[0]].grid + cloud_[t[1]].grid + cloud_[t[2]].grid) / 3.0;
+    const Vec2 c = gridCentroid(cloud_, t);
     return insideSlice(c, j) && insideSlice(c, j + o);
   };
   // The fan and what lies round it on its slice pair, when neither its hole nor it with a
@@ -1919,13 +1922,15 @@ void Sewer::polishStrayFans() {
       if (drop[t]) continue;
       const Triangle& tri = result_.soup.triangles[t];
       const auto [a, b] = sliceRange(cloud_, tri);
+      if (a < k || b > k + 1) continue;
+      const Vec2 c = gridCentroid(cloud_, tri);
+      if (!(c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y())) continue;
       // Flat ones only where they are walls in the bone: a cap that closes a ledge or a bay
       // belongs to the surface, on whichever side of its slice that lies.
       const bool wall = a == b && facesBone(tri, k);
-      if (a < k || b > k + 1 || (a == b && !buried(tri) && !wall)) continue;
-      const Vec2 c = (cloud_[tri[0]].grid + cloud_[tri[1]].grid + cloud_[tri[2]].grid) / 3.0;
-      candidate[t] = c.x() >= lo.x() && c.x() <= hi.x() && c.y() >= lo.y() && c.y() <= hi.y();
-      seed[t] = candidate[t] && (wall || (a != b && strays(tri, k)));
+      if (a == b && !wall && !buried(tri)) continue;
+      candidate[t] = 1;
+      seed[t] = wall || (a != b && strays(tri, k));
     }
     std::map<std::pair<PointId, PointId>, std::vector<std::size_t>> byEdge;
     for (std::size_t t = 0; t < drop.size(); ++t)
