@@ -787,6 +787,13 @@ class Sewer {
   /// hole's chains, as for its strips).
   bool fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                    double strayBefore);
+  /// fillTerrain's search: the least weighted-area tiling of @p loop that crosses nothing
+  /// (neither the slice pair's soup, the running fill, nor itself), if one is found.
+  std::optional<std::vector<Triangle>> terrainTiles(const std::vector<PointId>& loop, int k);
+  /// A stray fan's hole (while polishing) whose chains meet their partners in another order:
+  /// walls where the chains run together, the rest as terrains; see the definition.
+  bool fillWalls(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                 double strayBefore);
   /// Re-fills the seams and branches whose triangles stray (strayArea), on a clean soup, with
   /// their lobes and bays capped; see the definition.
   void polishStrayFans();
@@ -1338,12 +1345,19 @@ bool Sewer::fillOverhang(const std::vector<PointId>& loop, int k, std::vector<Tr
 /// bridge tried): each search is O(n^3) in the hole's points, up to 160.
 bool Sewer::fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                         double strayBefore) {
+  const auto tiles = terrainTiles(loop, k);
+  if (!tiles || !(2.0 * strayArea(*tiles, k) < strayBefore) || !guard_.tryAdd(*tiles)) return false;
+  out.insert(out.end(), tiles->begin(), tiles->end());
+  return true;
+}
+
+std::optional<std::vector<Triangle>> Sewer::terrainTiles(const std::vector<PointId>& loop, int k) {
   constexpr std::size_t kMostPoints = 160;  // 0.68 M candidate triangles
   constexpr int kSearches = 8;
   constexpr double kStrayCost = 4.0;
   constexpr double kNever = std::numeric_limits<double>::infinity();
   const std::size_t n = loop.size();
-  if (n < 3 || n > kMostPoints) return false;
+  if (n < 3 || n > kMostPoints) return std::nullopt;
   std::vector<Vec2> projected;
   projected.reserve(n);
   for (PointId v : loop) projected.push_back(cloud_[v].grid);
@@ -1394,8 +1408,8 @@ bool Sewer::fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Tri
   const auto edgeExists = [&](PointId a, PointId b) { return exists(a, b); };
   for (int search = 0; search < kSearches; ++search) {
     work_.stopIfCancelled();
-    const auto tiles = minAreaTriangulation(cloud_, loop, edgeExists, weight);
-    if (!tiles) return false;
+    auto tiles = minAreaTriangulation(cloud_, loop, edgeExists, weight);
+    if (!tiles) return std::nullopt;
     bool ruled = false;
     for (const Triangle& t : *tiles)
       if (unfit(t)) {
@@ -1413,12 +1427,175 @@ bool Sewer::fillTerrain(const std::vector<PointId>& loop, int k, std::vector<Tri
         ruleOut(first ? tx : ty);
         ruled = true;
       }
-    if (ruled) continue;
-    if (!(2.0 * strayArea(*tiles, k) < strayBefore) || !guard_.tryAdd(*tiles)) return false;
-    out.insert(out.end(), tiles->begin(), tiles->end());
-    return true;
+    if (!ruled) return tiles;
   }
-  return false;
+  return std::nullopt;
+}
+
+/// A stray fan's hole whose chains meet their partners in another order. The strip rule pairs
+/// a lower chain with an upper one monotonically, so where slice k's contour passes two features
+/// in one order and slice k + 1's passes them in the other, one feature is fanned across the
+/// other's bone. On 001's sacrum with --tolerance 0.43 (slices 159-160) a notch empty on both
+/// slices opens downwards on slice 159 and upwards on slice 160: slice 159's chain goes round
+/// the notch, then round the block of bone beside it, and slice 160's round the block first;
+/// the notch was fanned across the block and across the bone under it (5.67 mm from marching
+/// cubes). Here the walls come first: runs of slice k's points along the loop that stay within
+/// kWallReach of one chain of slice k + 1 while their nearest place on it moves forward, each
+/// tiled as a strip with the stretch of that chain it runs along (longest first, none sharing a
+/// loop position). On a loop of two chains the walls must meet the upper chain in another order
+/// than the lower chain's (in the same order the strip rule's tiling is the walls' already).
+/// What they leave, the loop walked with each wall's stretches replaced by its end rungs, is
+/// tiled as terrains. A wall met out of order gives the fill a handle: the tunnel that the two
+/// slices' bone makes round the notch. The fill is kept on the polish's terms (most of the stray
+/// area gone, no crossing), and only if its border is the loop and no point of it is pinched.
+/// Tried on a stray fan's two-chain hole after the terrain, and on a polish region's loop of
+/// more chains when the seam rules leave it stray.
+bool Sewer::fillWalls(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
+                      double strayBefore) {
+  constexpr double kWallReach = 2.0;  // grid units: a wall stands within two voxels
+  constexpr double kMostStep = 3.0;   // upper segments passed between two lower points of a wall
+  constexpr std::size_t kMostPoints = 2000;
+  const std::size_t n = loop.size();
+  if (n < 4 || n > kMostPoints) return false;
+  const auto upperAt = [&](std::size_t p) { return cloud_[loop[p % n]].slice != k; };
+  // The upper chains: each run of slice k + 1 positions, reversed (so that it runs the way the
+  // lower chains run), as loop positions.
+  std::size_t start = 0;
+  while (start < n && upperAt(start) == upperAt(start + n - 1)) ++start;
+  if (start == n) return false;  // one slice only
+  std::vector<std::vector<std::size_t>> chains;
+  std::size_t lowerRuns = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t p = (start + i) % n;
+    const bool first = i == 0 || upperAt(p) != upperAt(p + n - 1);
+    if (!upperAt(p)) {
+      lowerRuns += first;
+      continue;
+    }
+    if (first) chains.emplace_back();
+    chains.back().push_back(p);
+  }
+  for (auto& chain : chains) std::reverse(chain.begin(), chain.end());
+  // Where each lower position meets the upper chains: the nearest place on one (chain, segment
+  // index plus fraction) and how far away.
+  struct Place {
+    std::size_t chain = 0;
+    double along = 0.0, reach = HUGE_VAL;
+  };
+  std::vector<Place> place(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    if (upperAt(p)) continue;
+    const Vec2 q = cloud_[loop[p]].grid;
+    for (std::size_t c = 0; c < chains.size(); ++c)
+      for (std::size_t j = 0; j + 1 < chains[c].size(); ++j) {
+        const Vec2 a = cloud_[loop[chains[c][j]]].grid;
+        const Vec2 ab = cloud_[loop[chains[c][j + 1]]].grid - a;
+        const double length2 = ab.squaredNorm();
+        const double t = length2 > 0.0 ? std::clamp((q - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+        if (const double d = (a + t * ab - q).norm(); d < place[p].reach)
+          place[p] = {c, static_cast<double>(j) + t, d};
+      }
+  }
+  struct Wall {
+    std::size_t p0, length, chain, j0, j1;  // loop positions p0 .. p0 + length - 1 along
+  };                                        // chains[chain][j0 .. j1]
+  std::vector<Wall> walls;
+  for (std::size_t i = 0; i < n;) {
+    const std::size_t p = (start + i) % n;
+    if (upperAt(p) || place[p].reach > kWallReach) {
+      ++i;
+      continue;
+    }
+    std::size_t e = i;
+    for (;;) {
+      const std::size_t a = (start + e) % n, b = (start + e + 1) % n;
+      if (e + 1 >= n || upperAt(b) || place[b].reach > kWallReach ||
+          place[b].chain != place[a].chain || place[b].along < place[a].along - 0.25 ||
+          place[b].along - place[a].along > kMostStep)
+        break;
+      ++e;
+    }
+    const std::size_t last = (start + e) % n;
+    const auto j0 = static_cast<std::size_t>(std::lround(place[p].along));
+    const auto j1 = static_cast<std::size_t>(std::lround(place[last].along));
+    if (e > i && j1 > j0) walls.push_back({p, e - i + 1, place[p].chain, j0, j1});
+    i = e + 1;
+  }
+  std::stable_sort(walls.begin(), walls.end(), [](const Wall& a, const Wall& b) {
+    return a.length + a.j1 - a.j0 > b.length + b.j1 - b.j0;
+  });
+  std::vector<Wall> kept;
+  for (const Wall& w : walls)
+    if (std::none_of(kept.begin(), kept.end(), [&](const Wall& o) {
+          return w.chain == o.chain && !(w.j1 < o.j0 || o.j1 < w.j0);
+        }))
+      kept.push_back(w);  // (lower stretches of two walls never share a position)
+  if (kept.empty()) return false;
+  if (lowerRuns == 1 && chains.size() == 1) {
+    const auto rank = [&](const Wall& w) { return (w.p0 + n - start) % n; };
+    std::sort(kept.begin(), kept.end(),
+              [&](const Wall& a, const Wall& b) { return rank(a) < rank(b); });
+    bool outOfOrder = false;
+    for (std::size_t w = 1; w < kept.size(); ++w) outOfOrder |= kept[w].j0 < kept[w - 1].j0;
+    if (!outOfOrder) return false;
+  }
+
+  auto existsFn = [this](PointId a, PointId b) { return exists(a, b); };
+  std::vector<Triangle> fill;
+  // What the walls leave is the loop walked with each wall's two stretches replaced by its end
+  // rungs: from a wall's first lower position to its first upper point, which is the stretch's
+  // last loop position, and from the stretch's first loop position to the wall's last lower one.
+  constexpr std::size_t kNoPosition = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> jump(n, kNoPosition);
+  for (const Wall& w : kept) {
+    std::vector<PointId> l, u;
+    for (std::size_t i = 0; i < w.length; ++i) l.push_back(loop[(w.p0 + i) % n]);
+    for (std::size_t j = w.j0; j <= w.j1; ++j) u.push_back(loop[chains[w.chain][j]]);
+    const auto strip =
+        tileChains(cloud_, l, u, existsFn, options_.maxOptimalStripCells, slabCost(k, l, u, true));
+    if (!strip) return false;
+    fill.insert(fill.end(), strip->begin(), strip->end());
+    jump[w.p0] = chains[w.chain][w.j0];
+    jump[chains[w.chain][w.j1]] = (w.p0 + w.length - 1) % n;
+  }
+  // The rest tiled with the walls as part of the running fill, so that the terrains go round
+  // them.
+  std::vector<Triangle> running = pending_ ? *pending_ : std::vector<Triangle>{};
+  running.insert(running.end(), fill.begin(), fill.end());
+  const std::vector<Triangle>* const pendingBefore = pending_;
+  pending_ = &running;
+  // Every position but the inner ones of the walls' stretches is on one loop of the rest.
+  std::vector<char> walked(n, 0);
+  for (const Wall& w : kept) {
+    for (std::size_t i = 1; i + 1 < w.length; ++i) walked[(w.p0 + i) % n] = 1;
+    for (std::size_t j = w.j0 + 1; j < w.j1; ++j) walked[chains[w.chain][j]] = 1;
+  }
+  bool tiled = true;
+  for (std::size_t first = 0; first < n && tiled; ++first) {
+    if (walked[first]) continue;
+    std::vector<PointId> rest;
+    std::size_t p = first;
+    do {
+      walked[p] = 1;
+      rest.push_back(loop[p]);
+      p = jump[p] != kNoPosition ? jump[p] : (p + 1) % n;
+    } while (p != first && !walked[p]);
+    if (p != first) tiled = false;            // (cannot happen: the walk is a permutation)
+    if (!tiled || rest.size() < 3) continue;  // two points: a wall's rung on the loop itself
+    const auto tiles = terrainTiles(rest, k);
+    tiled = tiles.has_value();
+    if (tiled) {
+      fill.insert(fill.end(), tiles->begin(), tiles->end());
+      running.insert(running.end(), tiles->begin(), tiles->end());
+    }
+  }
+  pending_ = pendingBefore;
+  if (!tiled || !loopRuns(loop, boundaryHalfEdges(fill)) || crossesSlab(fill, k) ||
+      !nonManifoldVertices(fill).empty() || !(2.0 * strayArea(fill, k) < strayBefore) ||
+      !guard_.tryAdd(fill))
+    return false;
+  out.insert(out.end(), fill.begin(), fill.end());
+  return true;
 }
 
 bool Sewer::fillJob(const std::vector<PointId>& loop, int k, std::vector<Triangle>& tris,
@@ -1523,7 +1700,7 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
       if (const double stray = strayArea(*tiles, k); stray > kStrayArea) {
         if (fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray))
           return true;
-        if (polishing_ && fillTerrain(loop, k, out, stray)) {
+        if (polishing_ && (fillTerrain(loop, k, out, stray) || fillWalls(loop, k, out, stray))) {
           polylines.push_back(lower);
           polylines.push_back(std::move(upper));
           return true;
@@ -1699,11 +1876,12 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
   return filled;
 }
 
-/// Stray fans, after the fact. A seam or branch whose strips stand wide over empty space or bone
-/// (strayArea: a lobe of one slice past the other's contour, tiled as a fan to a point or two
+/// Stray fans, after the fact. A seam, ring or branch whose strips stand wide over empty space or
+/// bone (strayArea: a lobe of one slice past the other's contour, tiled as a fan to a point or two
 /// across; or a bay that one slice has and the other covers) is re-filled with the lobe or bay
 /// capped flat over its own points (fillOverhang, longest ledges first; failing any ledge, the
-/// whole hole as a terrain, fillTerrain), and the re-fill is kept when it takes at least half
+/// whole hole as a terrain, fillTerrain, or as walls met out of order with terrains between
+/// them, fillWalls), and the re-fill is kept when it takes at least half
 /// the stray area away; a fan no re-fill of its own hole mends is
 /// re-filled together with a neighbouring step of its slice pair, on the same terms, and failing
 /// that with the region round it on its slice pair (walls in the bone counted with the strays;
@@ -1730,7 +1908,8 @@ void Sewer::polishStrayFans() {
   auto pairOf = [&](std::size_t s) -> std::optional<int> {
     const SewStep& step = result_.steps[s];
     if (step.end == step.begin) return std::nullopt;
-    if (step.kind == SewKind::Seam || step.kind == SewKind::Branch) return step.slice;
+    if (step.kind == SewKind::Seam || step.kind == SewKind::Branch || step.kind == SewKind::Ring)
+      return step.slice;
     if (step.kind != SewKind::Fallback) return std::nullopt;
     int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
     for (std::size_t t = step.begin; t < step.end; ++t)
@@ -1827,7 +2006,17 @@ void Sewer::polishStrayFans() {
     std::vector<Triangle> fill;
     std::vector<std::vector<PointId>> polylines;
     bool branched = false;
-    const bool filled = fillJob(*loop, k, fill, polylines, branched);
+    bool filled = fillJob(*loop, k, fill, polylines, branched);
+    // A loop of more than two chains that the seam rules fill with a stray fan again: its walls
+    // first (fillWalls), the rest as terrains.
+    if (!(filled && 2.0 * measure(fill) < before) && sliceRuns(cloud_, *loop).size() > 2) {
+      if (filled) guard_.remove(fill);
+      fill.clear();
+      polylines.clear();
+      filled = fillWalls(*loop, k, fill, before);
+      branched = filled;
+      if (filled) polylines.push_back(*loop);
+    }
     // The re-fill's border must be the loop, less the slits it walks both ways (a joining rung):
     // anything else would change what the rest of the soup is sewn to.
     if (!filled || 2.0 * measure(fill) >= before || !loopRuns(*loop, boundaryHalfEdges(fill)) ||
@@ -1973,7 +2162,8 @@ void Sewer::polishStrayFans() {
   for (std::size_t s = 0; s < steps; ++s) {
     if (used[s]) continue;
     const SewStep& step = result_.steps[s];
-    if (step.kind != SewKind::Seam && step.kind != SewKind::Branch) continue;
+    if (step.kind != SewKind::Seam && step.kind != SewKind::Branch && step.kind != SewKind::Ring)
+      continue;
     const std::optional<int> k = pairOf(s);
     if (!k) continue;
     const std::vector<Triangle> old(result_.soup.triangles.begin() + static_cast<long>(step.begin),

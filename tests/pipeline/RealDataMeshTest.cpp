@@ -111,8 +111,10 @@ INSTANTIATE_TEST_SUITE_P(RealData, PelvisMesh, ::testing::Values("001", "002"));
 
 // Issue 5's acceptance with the contour tolerance at half the in-plane spacing: far fewer
 // points and triangles, the same guarantees. 001's sacrum (label 1) is the one piece known to be
-// farther than a voxel diagonal (docs/method.md, stray fans: a notch whose opening moves
-// between slices): bounded here so it cannot grow unnoticed.
+// farther than a voxel diagonal (docs/method.md, stray fans: slice 160's rim of a block of bone
+// beside a notch whose opening moves between slices 159 and 160 is tiled away from slice 159's
+// rim of it): bounded here so it cannot grow unnoticed. Its Euler characteristic is pinned at
+// its full-resolution mesh's (the notch is a tunnel through the bone).
 class PelvisMeshSimplified : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PelvisMeshSimplified, EveryLargePieceStaysValidAndNearMarchingCubes) {
@@ -125,7 +127,7 @@ TEST_P(PelvisMeshSimplified, EveryLargePieceStaysValidAndNearMarchingCubes) {
   const double voxelMm3 = spacing[0] * spacing[1] * spacing[2];
   const double diagonal =
       std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
-  std::size_t large = 0, triangles = 0, mcTriangles = 0;
+  std::size_t large = 0, triangles = 0, mcTriangles = 0, pinned = 0;
   for (std::size_t i = 0; i < pipeline.pieces().size(); ++i) {
     const FragmentMesher& m = *pipeline.pieces()[i];
     const int label = m.contours().label;
@@ -144,11 +146,16 @@ TEST_P(PelvisMeshSimplified, EveryLargePieceStaysValidAndNearMarchingCubes) {
         surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
     std::printf("%s simplified label %2d: %zu triangles, Hausdorff %.2f mm (diagonal %.2f)\n",
                 GetParam().c_str(), label, r.triangles, d.hausdorffMm, diagonal);
-    EXPECT_LE(d.hausdorffMm, GetParam() == "001" && label == 1 ? 6.0 : diagonal);
+    EXPECT_LE(d.hausdorffMm, GetParam() == "001" && label == 1 ? 5.0 : diagonal);
+    if (GetParam() == "001" && label == 1) {
+      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -24);
+      ++pinned;
+    }
   }
-  // Measured (2026-12-18): 001 label 1 8.5 mm (5.67 since the region re-fill's seeds,
-  // 2026-12-21), its other large pieces 1.0-1.3 mm (diagonal
-  // 1.58 mm); 002 0.66-0.95 mm (1.33 mm); about 8.5 times fewer triangles than marching cubes.
+  // Measured (2026-12-18): 001 label 1 8.5 mm (4.65 mm and Euler characteristic -24 since the
+  // region re-fill's seeds, 2026-12-21), its other large pieces 1.0-1.3 mm (diagonal 1.58 mm);
+  // 002 0.66-0.95 mm (1.33 mm); about 8.5 times fewer triangles than marching cubes.
+  EXPECT_EQ(pinned, GetParam() == "001" ? 1u : 0u);
   EXPECT_GE(large, 4u);
   EXPECT_LT(5 * triangles, mcTriangles);
 }

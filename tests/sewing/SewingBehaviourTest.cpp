@@ -184,6 +184,48 @@ TEST(Sewing, AFanOverALobeWithNothingAboveIsReplacedByTheLobeCappedFlat) {
   EXPECT_GT(flatArea, 0.5 * 69.0);
 }
 
+TEST(Sewing, ANotchWhoseOpeningMovesBetweenSlicesIsATunnelNotAFan) {
+  // A 40 x 30 mm block on slices 0..5 with a notch (x 6..30, y 12..18 mm) that opens through a
+  // channel to the block's bottom side on slices 0..2 and to its top side on slices 3..5 (001's
+  // sacrum with --tolerance 0.43, slices 159-160). Slice 2's contour meets the notch before the
+  // block's right side, slice 3's after it: the strip rule fans one across the other. The solid
+  // is a block with a tunnel (Euler characteristic 0), and no triangle between slices 2 and 3
+  // may stand in the notch or in the bone away from the walls.
+  const auto inside = [](int k) {
+    return [k](int i, int j) {
+      if (i >= 6 && i < 30 && j >= 12 && j < 18) return false;             // the notch
+      if (i >= 24 && i < 30 && (k <= 2 ? j < 12 : j >= 18)) return false;  // its channel
+      return i >= 0 && i < 40 && j >= 0 && j < 30;
+    };
+  };
+  std::vector<test::MmLoop> loops;
+  for (int k = 0; k <= 5; ++k)
+    for (const std::vector<Vec2>& c : test::marchingSquares(40, 30, inside(k)))
+      loops.push_back({k, c});
+  const PointCloud cloud = test::makeStackCloud(loops, {1, 1, 1.5});
+  const FragmentMesh mesh = meshFragment(cloud);
+  const MeshReport r = validate(cloud, mesh.sewing.soup);
+  EXPECT_TRUE(r.valid());
+  EXPECT_EQ(1u, r.components);
+  EXPECT_EQ(cloud.size(), r.vertices);
+  EXPECT_EQ(0, eulerCharacteristic(mesh.sewing.soup.triangles));
+  // Whether every pixel within 1.5 voxels of @p c is bone (or every one empty) on both slices.
+  const auto uniform = [&](const Vec2& c, bool bone) {
+    for (int i = int(std::ceil(c.x() - 1.5)); i <= int(std::floor(c.x() + 1.5)); ++i)
+      for (int j = int(std::ceil(c.y() - 1.5)); j <= int(std::floor(c.y() + 1.5)); ++j)
+        if (inside(2)(i, j) != bone || inside(3)(i, j) != bone) return false;
+    return true;
+  };
+  for (const Triangle& t : mesh.sewing.soup.triangles) {
+    const auto &a = cloud[t[0]], &b = cloud[t[1]], &c = cloud[t[2]];
+    if (std::min({a.slice, b.slice, c.slice}) != 2 || std::max({a.slice, b.slice, c.slice}) != 3)
+      continue;
+    const Vec2 centroid = (a.grid + b.grid + c.grid) / 3.0;
+    EXPECT_FALSE(uniform(centroid, true) || uniform(centroid, false))
+        << "a triangle away from every wall at " << centroid.transpose();
+  }
+}
+
 /// The point of @p slice at grid position (x, y); a test failure when there is none.
 PointId pointAt(const PointCloud& cloud, int slice, double x, double y) {
   for (PointId v = 0; v < cloud.size(); ++v)
