@@ -794,8 +794,8 @@ class Sewer {
   /// walls where the chains run together, the rest as terrains; see the definition.
   bool fillWalls(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                  double strayBefore);
-  /// Re-fills the seams and branches whose triangles stray (strayArea), on a clean soup, with
-  /// their lobes and bays capped; see the definition.
+  /// Re-fills the seams, rings and branches whose triangles stray (strayArea), on a clean soup,
+  /// with their lobes and bays capped; see the definition.
   void polishStrayFans();
   /// Turns slice pair @p k's @p holes (findSlabHoles) into seam, ring and cap jobs.
   void planSlab(int k, const std::vector<SlabHole>& holes);
@@ -1448,8 +1448,10 @@ std::optional<std::vector<Triangle>> Sewer::terrainTiles(const std::vector<Point
 /// tiled as terrains. A wall met out of order gives the fill a handle: the tunnel that the two
 /// slices' bone makes round the notch. The fill is kept on the polish's terms (most of the stray
 /// area gone, no crossing), and only if its border is the loop and no point of it is pinched.
-/// Tried on a stray fan's two-chain hole after the terrain, and on a polish region's loop of
-/// more chains when the seam rules leave it stray.
+/// Tried on a stray fan's two-chain hole after the terrain, and on every polish re-fill's loop
+/// of more chains (its own hole, with a neighbour, or a region) that the seam rules do not fill
+/// honestly enough to keep. (A wall's nearest places may fall back by a quarter segment, noise
+/// where both chains are straight, and move on by up to kMostStep segments.)
 bool Sewer::fillWalls(const std::vector<PointId>& loop, int k, std::vector<Triangle>& out,
                       double strayBefore) {
   constexpr double kWallReach = 2.0;  // grid units: a wall stands within two voxels
@@ -1540,8 +1542,27 @@ bool Sewer::fillWalls(const std::vector<PointId>& loop, int k, std::vector<Trian
     if (!outOfOrder) return false;
   }
 
-  auto existsFn = [this](PointId a, PointId b) { return exists(a, b); };
+  // Each strip and terrain goes into the guard and the running fill as it is made, so that what
+  // follows goes round it and uses none of its edges; all of it leaves both again on a failure.
   std::vector<Triangle> fill;
+  std::vector<Triangle> running = pending_ ? *pending_ : std::vector<Triangle>{};
+  struct Restore {
+    const std::vector<Triangle>*& pending;
+    const std::vector<Triangle>* before;
+    ~Restore() { pending = before; }
+  } restore{pending_, pending_};
+  pending_ = &running;
+  const auto add = [&](const std::vector<Triangle>& tiles) {
+    if (!guard_.tryAdd(tiles)) return false;
+    fill.insert(fill.end(), tiles.begin(), tiles.end());
+    running.insert(running.end(), tiles.begin(), tiles.end());
+    return true;
+  };
+  const auto fail = [&] {
+    guard_.remove(fill);
+    return false;
+  };
+  auto existsFn = [this](PointId a, PointId b) { return exists(a, b); };
   // What the walls leave is the loop walked with each wall's two stretches replaced by its end
   // rungs: from a wall's first lower position to its first upper point, which is the stretch's
   // last loop position, and from the stretch's first loop position to the wall's last lower one.
@@ -1553,25 +1574,17 @@ bool Sewer::fillWalls(const std::vector<PointId>& loop, int k, std::vector<Trian
     for (std::size_t j = w.j0; j <= w.j1; ++j) u.push_back(loop[chains[w.chain][j]]);
     const auto strip =
         tileChains(cloud_, l, u, existsFn, options_.maxOptimalStripCells, slabCost(k, l, u, true));
-    if (!strip) return false;
-    fill.insert(fill.end(), strip->begin(), strip->end());
+    if (!strip || !add(*strip)) return fail();
     jump[w.p0] = chains[w.chain][w.j0];
     jump[chains[w.chain][w.j1]] = (w.p0 + w.length - 1) % n;
   }
-  // The rest tiled with the walls as part of the running fill, so that the terrains go round
-  // them.
-  std::vector<Triangle> running = pending_ ? *pending_ : std::vector<Triangle>{};
-  running.insert(running.end(), fill.begin(), fill.end());
-  const std::vector<Triangle>* const pendingBefore = pending_;
-  pending_ = &running;
   // Every position but the inner ones of the walls' stretches is on one loop of the rest.
   std::vector<char> walked(n, 0);
   for (const Wall& w : kept) {
     for (std::size_t i = 1; i + 1 < w.length; ++i) walked[(w.p0 + i) % n] = 1;
     for (std::size_t j = w.j0 + 1; j < w.j1; ++j) walked[chains[w.chain][j]] = 1;
   }
-  bool tiled = true;
-  for (std::size_t first = 0; first < n && tiled; ++first) {
+  for (std::size_t first = 0; first < n; ++first) {
     if (walked[first]) continue;
     std::vector<PointId> rest;
     std::size_t p = first;
@@ -1580,20 +1593,15 @@ bool Sewer::fillWalls(const std::vector<PointId>& loop, int k, std::vector<Trian
       rest.push_back(loop[p]);
       p = jump[p] != kNoPosition ? jump[p] : (p + 1) % n;
     } while (p != first && !walked[p]);
-    if (p != first) tiled = false;            // (cannot happen: the walk is a permutation)
-    if (!tiled || rest.size() < 3) continue;  // two points: a wall's rung on the loop itself
+    if (p != first) return fail();  // (cannot happen: the walk is a permutation)
+    if (rest.size() < 3) continue;  // two points: a wall's rung on the loop itself
     const auto tiles = terrainTiles(rest, k);
-    tiled = tiles.has_value();
-    if (tiled) {
-      fill.insert(fill.end(), tiles->begin(), tiles->end());
-      running.insert(running.end(), tiles->begin(), tiles->end());
-    }
+    if (!tiles || !add(*tiles)) return fail();
   }
-  pending_ = pendingBefore;
-  if (!tiled || !loopRuns(loop, boundaryHalfEdges(fill)) || crossesSlab(fill, k) ||
-      !nonManifoldVertices(fill).empty() || !(2.0 * strayArea(fill, k) < strayBefore) ||
-      !guard_.tryAdd(fill))
-    return false;
+  pending_ = restore.before;  // the whole fill checked against the running fill it joins
+  if (!loopRuns(loop, boundaryHalfEdges(fill)) || crossesSlab(fill, k) ||
+      !nonManifoldVertices(fill).empty() || !(2.0 * strayArea(fill, k) < strayBefore))
+    return fail();
   out.insert(out.end(), fill.begin(), fill.end());
   return true;
 }
@@ -1695,7 +1703,7 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
     // or a bay of one slice the other covers, tiled to a point or two across): the lobe or bay
     // capped flat instead, if that takes most of the stray area away. While polishing, and
     // beside a bridge under a bar (fillOverhang); while polishing only, failing a ledge, the
-    // hole as one terrain (fillTerrain).
+    // hole as one terrain (fillTerrain), or as walls met out of order (fillWalls).
     if ((polishing_ || (underBar_ && strategy_.ledges)) && !inOverhang_) {
       if (const double stray = strayArea(*tiles, k); stray > kStrayArea) {
         if (fillOverhang(loop, k, out, polylines, branched, LedgeSearch::Strays, stray))
@@ -1903,13 +1911,15 @@ void Sewer::polishStrayFans() {
   std::size_t replaced = 0;
   polishing_ = true;
   strict_ = true;
-  // The slice pair (k, k + 1) a step's triangles span, if they span one: a seam's or branch's
-  // own, a fallback loop's when all its corners lie on two neighbouring slices.
+  const auto stripped = [](SewKind kind) {  // the steps whose strips the polish re-fills
+    return kind == SewKind::Seam || kind == SewKind::Branch || kind == SewKind::Ring;
+  };
+  // The slice pair (k, k + 1) a step's triangles span, if they span one: a seam's, ring's or
+  // branch's own, a fallback loop's when all its corners lie on two neighbouring slices.
   auto pairOf = [&](std::size_t s) -> std::optional<int> {
     const SewStep& step = result_.steps[s];
     if (step.end == step.begin) return std::nullopt;
-    if (step.kind == SewKind::Seam || step.kind == SewKind::Branch || step.kind == SewKind::Ring)
-      return step.slice;
+    if (stripped(step.kind)) return step.slice;
     if (step.kind != SewKind::Fallback) return std::nullopt;
     int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
     for (std::size_t t = step.begin; t < step.end; ++t)
@@ -1955,6 +1965,9 @@ void Sewer::polishStrayFans() {
     // for each seed piece. Pelvis 001's sacrum with --tolerance 0.43 went from -20 to -22 so,
     // towards the -24 of its full-resolution mesh, and its area from 51 465 to 49 280 mm²
     // (47 543 at full resolution). A step's own hole with one loop is the job's, taken as it is.
+    // The re-fill's own topology is checked only when joining: elsewhere walls met out of order
+    // (fillWalls) may give it a handle, the tunnel the two slices' bone makes, and are kept when
+    // they take most of the stray area away (the sacrum's last two, -22 to -24).
     const bool own = taken.size() == result_.steps[primary].end - result_.steps[primary].begin;
     const long euler = eulerCharacteristic(old);  // 1 for a disk, 0 for an annulus
     std::optional<std::vector<std::vector<PointId>>> loops;
@@ -2031,8 +2044,10 @@ void Sewer::polishStrayFans() {
       used[result_.soup.step[t]] = 1;  // a step partly taken is not taken again whole
     }
     const SewStep original = result_.steps[primary];
-    addStep(branched ? SewKind::Branch : SewKind::Seam, original.node, original.patches, k, fill,
-            std::move(polylines), original.widthMm);
+    const SewKind kind = branched                         ? SewKind::Branch
+                         : original.kind == SewKind::Ring ? SewKind::Ring
+                                                          : SewKind::Seam;
+    addStep(kind, original.node, original.patches, k, fill, std::move(polylines), original.widthMm);
     ++replaced;
     return true;
   };
@@ -2162,8 +2177,7 @@ void Sewer::polishStrayFans() {
   for (std::size_t s = 0; s < steps; ++s) {
     if (used[s]) continue;
     const SewStep& step = result_.steps[s];
-    if (step.kind != SewKind::Seam && step.kind != SewKind::Branch && step.kind != SewKind::Ring)
-      continue;
+    if (!stripped(step.kind)) continue;
     const std::optional<int> k = pairOf(s);
     if (!k) continue;
     const std::vector<Triangle> old(result_.soup.triangles.begin() + static_cast<long>(step.begin),

@@ -147,6 +147,17 @@ TEST(Sewing, StepsFollowThePostOrderAndSewBelowTheRoot) {
   EXPECT_GT(belowRoot, 0u) << "seams between sibling cones are sewn at their parent";
 }
 
+/// The marching-squares contours of slices 0..@p top of an @p nx x @p ny pixel mask, pixel
+/// (i, j) of slice k inside when inside(k)(i, j), on 1 x 1 x 1.5 mm voxels.
+template <typename Inside>
+PointCloud maskStack(int nx, int ny, int top, const Inside& inside) {
+  std::vector<test::MmLoop> loops;
+  for (int k = 0; k <= top; ++k)
+    for (const std::vector<Vec2>& c : test::marchingSquares(nx, ny, inside(k)))
+      loops.push_back({k, c});
+  return test::makeStackCloud(loops, {1, 1, 1.5});
+}
+
 TEST(Sewing, AFanOverALobeWithNothingAboveIsReplacedByTheLobeCappedFlat) {
   // A 30 x 30 mm block on slices 0..5; on slices 0..2 a U-shaped lobe juts out of its right side
   // (two arms round a notch open to the right). Above slice 2 the lobe ends: the true surface is
@@ -160,11 +171,7 @@ TEST(Sewing, AFanOverALobeWithNothingAboveIsReplacedByTheLobeCappedFlat) {
       return i < 33 || j < 11 || j >= 19;  // the base of the U, then its two arms
     };
   };
-  std::vector<test::MmLoop> loops;
-  for (int k = 0; k <= 5; ++k)
-    for (const std::vector<Vec2>& c : test::marchingSquares(50, 32, inside(k)))
-      loops.push_back({k, c});
-  const PointCloud cloud = test::makeStackCloud(loops, {1, 1, 1.5});
+  const PointCloud cloud = maskStack(50, 32, 5, inside);
   const FragmentMesh mesh = meshFragment(cloud);
   const MeshReport r = validate(cloud, mesh.sewing.soup);
   EXPECT_TRUE(r.valid());
@@ -198,11 +205,7 @@ TEST(Sewing, ANotchWhoseOpeningMovesBetweenSlicesIsATunnelNotAFan) {
       return i >= 0 && i < 40 && j >= 0 && j < 30;
     };
   };
-  std::vector<test::MmLoop> loops;
-  for (int k = 0; k <= 5; ++k)
-    for (const std::vector<Vec2>& c : test::marchingSquares(40, 30, inside(k)))
-      loops.push_back({k, c});
-  const PointCloud cloud = test::makeStackCloud(loops, {1, 1, 1.5});
+  const PointCloud cloud = maskStack(40, 30, 5, inside);
   const FragmentMesh mesh = meshFragment(cloud);
   const MeshReport r = validate(cloud, mesh.sewing.soup);
   EXPECT_TRUE(r.valid());
