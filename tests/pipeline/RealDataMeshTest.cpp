@@ -111,10 +111,10 @@ INSTANTIATE_TEST_SUITE_P(RealData, PelvisMesh, ::testing::Values("001", "002"));
 
 // Issue 5's acceptance with the contour tolerance at half the in-plane spacing: far fewer
 // points and triangles, the same guarantees. 001's sacrum (label 1) is the one piece known to be
-// farther than a voxel diagonal (docs/method.md, stray fans: slice 160's rim of a block of bone
-// beside a notch whose opening moves between slices 159 and 160 is tiled away from slice 159's
-// rim of it): bounded here so it cannot grow unnoticed. Its Euler characteristic is pinned at
-// its full-resolution mesh's (the notch is a tunnel through the bone).
+// farther than a voxel diagonal (docs/method.md, stray fans: beside a notch whose opening moves
+// between slices 159 and 160, slice 159's rim of a block of bone is capped flat into the block
+// and slice 160's fanned across it): bounded here so it cannot grow unnoticed. Its Euler
+// characteristic is pinned at its full-resolution mesh's (the notch is a tunnel through the bone).
 class PelvisMeshSimplified : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PelvisMeshSimplified, EveryLargePieceStaysValidAndNearMarchingCubes) {
