@@ -75,12 +75,20 @@ struct Job {
   std::array<int, 2> patches{-1, -1};
 };
 
+/// The first position of @p loop whose slice is not its predecessor's (where a run of points on
+/// one slice begins); loop.size() when the whole loop lies on one slice.
+std::size_t runStart(const PointCloud& cloud, std::span<const PointId> loop) {
+  const std::size_t n = loop.size();
+  std::size_t start = 0;
+  while (start < n && cloud[loop[start]].slice == cloud[loop[(start + n - 1) % n]].slice) ++start;
+  return start;
+}
+
 /// The loop cut into maximal runs of points on one slice, starting at a run boundary.
 std::vector<std::vector<PointId>> sliceRuns(const PointCloud& cloud,
                                             const std::vector<PointId>& loop) {
   const std::size_t n = loop.size();
-  std::size_t start = 0;
-  while (start < n && cloud[loop[start]].slice == cloud[loop[(start + n - 1) % n]].slice) ++start;
+  const std::size_t start = runStart(cloud, loop);
   if (start == n) return {loop};
   std::vector<std::vector<PointId>> runs;
   for (std::size_t i = 0; i < n; ++i) {
@@ -1458,12 +1466,14 @@ bool Sewer::fillWalls(const std::vector<PointId>& loop, int k, std::vector<Trian
   constexpr double kMostStep = 3.0;   // upper segments passed between two lower points of a wall
   constexpr std::size_t kMostPoints = 2000;
   const std::size_t n = loop.size();
-  if (n < 4 || n > kMostPoints) return false;
+  if (n < 4 || n > kMostPoints || std::any_of(loop.begin(), loop.end(), [&](PointId v) {
+        return cloud_[v].slice != k && cloud_[v].slice != k + 1;
+      }))
+    return false;
   const auto upperAt = [&](std::size_t p) { return cloud_[loop[p % n]].slice != k; };
   // The upper chains: each run of slice k + 1 positions, reversed (so that it runs the way the
   // lower chains run), as loop positions.
-  std::size_t start = 0;
-  while (start < n && upperAt(start) == upperAt(start + n - 1)) ++start;
+  const std::size_t start = runStart(cloud_, loop);
   if (start == n) return false;  // one slice only
   std::vector<std::vector<std::size_t>> chains;
   std::size_t lowerRuns = 0;
@@ -1728,8 +1738,7 @@ bool Sewer::fillHoleOnce(const std::vector<PointId>& loop, int k, std::vector<Tr
   std::vector<int> runOf(n);
   std::unordered_map<PointId, std::size_t> pos;
   {
-    std::size_t start = 0;
-    while (cloud_[loop[start]].slice == cloud_[loop[(start + n - 1) % n]].slice) ++start;
+    const std::size_t start = runStart(cloud_, loop);  // (three runs or more here)
     int r = -1;
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t at = (start + i) % n;
