@@ -3,6 +3,7 @@
 #include "core/mesh/EdgeTable.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <unordered_map>
 
@@ -54,6 +55,50 @@ std::optional<std::vector<std::vector<PointId>>> boundaryLoops(std::span<const T
     loops.push_back(std::move(loop));
   }
   return loops;
+}
+
+std::optional<PinchedLoops> pinchedBoundaryLoops(std::span<const Triangle> tris) {
+  const std::vector<std::pair<PointId, PointId>> edges = unsortedBoundaryHalfEdges(tris);
+  if (edges.empty()) return std::nullopt;
+  // Each half-edge's triangle, to turn round a point from a fan's way in to its way out.
+  std::map<std::pair<PointId, PointId>, std::size_t> owner;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (!owner.emplace(std::pair{tris[t][k], tris[t][(k + 1) % 3]}, t).second)
+        return std::nullopt;  // a half-edge twice: no surface to walk
+  std::map<PointId, std::size_t> outs;
+  for (const auto& e : edges) ++outs[e.first];
+  PinchedLoops out;
+  for (const auto& [v, n] : outs) out.extraFans += n - 1;
+  // The way out of the fan that @p in (u -> v) enters: round v through the triangles, each
+  // (x, v, y) entered by x -> v and left by v -> y, until v -> y has no triangle beyond it.
+  auto wayOut = [&](const std::pair<PointId, PointId>& in) -> std::optional<PointId> {
+    const PointId v = in.second;
+    std::pair<PointId, PointId> at = in;
+    for (std::size_t turns = 0; turns <= tris.size(); ++turns) {
+      const Triangle& t = tris[owner.at(at)];
+      const int i = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+      const PointId y = t[(i + 1) % 3];
+      if (!owner.count({y, v})) return y;  // v -> y is on the boundary
+      at = {y, v};
+    }
+    return std::nullopt;
+  };
+  std::set<std::pair<PointId, PointId>> walked;
+  for (const auto& first : edges) {
+    if (walked.count(first)) continue;
+    std::vector<PointId> loop;
+    std::pair<PointId, PointId> e = first;
+    do {
+      if (!walked.insert(e).second) return std::nullopt;
+      loop.push_back(e.first);
+      const std::optional<PointId> next = wayOut(e);
+      if (!next) return std::nullopt;
+      e = {e.second, *next};
+    } while (e != first);
+    out.loops.push_back(std::move(loop));
+  }
+  return out;
 }
 
 std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris) {

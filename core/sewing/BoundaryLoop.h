@@ -24,6 +24,19 @@ std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris)
 /// boundary point begins exactly one boundary half-edge (the loops are simple and apart).
 std::optional<std::vector<std::vector<PointId>>> boundaryLoops(std::span<const Triangle> tris);
 
+/// The boundary of @p tris as loops when it may touch itself at a point (a pinch: a point where
+/// two or more fans of @p tris meet, each with a boundary half-edge into it and one out).
+struct PinchedLoops {
+  /// Each loop in the order of its half-edges. At a pinch each fan's way in is followed by the
+  /// same fan's way out, so the loops are those of the surface with each pinch cut apart into
+  /// its fans: they may revisit the pinch or share it with another loop.
+  std::vector<std::vector<PointId>> loops;
+  /// Fans past the first at each pinch, summed: the points the cut would add.
+  std::size_t extraFans = 0;
+};
+/// nullopt unless the boundary is such loops (every boundary half-edge on one, no open end).
+std::optional<PinchedLoops> pinchedBoundaryLoops(std::span<const Triangle> tris);
+
 /// Whether @p loop runs along exactly @p edges (boundaryHalfEdges of its fill): its consecutive
 /// points, less the slits it walks both ways (a fill joins a slit's two sides, so neither is on
 /// the boundary).

@@ -834,7 +834,8 @@ class Sewer {
   /// when any pair is one: a chord within one slice would be walked twice by one chain. With no
   /// rung the closest pair is used when @p chordIfNoRung, else nothing is joined (false). With
   /// @p simplePointsOnly, a point of @p loop walked twice (a bridge's end) is not joined to: on
-  /// which side of the bridge the other loop would go is not one place.
+  /// which side of the bridge the other loop would go is not one place; nor is a point the two
+  /// loops share (a pinch), on either.
   bool keyhole(std::vector<PointId>& loop, const std::vector<PointId>& other, bool chordIfNoRung,
                bool simplePointsOnly = false) const;
   /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
@@ -929,9 +930,17 @@ class Sewer {
   bool strict_ = true;             ///< fillHole accepts only crossing-free tilings (first attempt)
   bool comparingBridges_ = false;  ///< an outer saddle is comparing its bridges
   SewingStrategy strategy_;
-  SewingWork& work_;              ///< shared by the strategies' runs: crosses() counts into it
-  bool inOverhang_ = false;       ///< fillOverhang is running (no nested ledges)
-  bool polishing_ = false;        ///< polishStrayFans is re-filling (stray fans get ledges)
+  SewingWork& work_;         ///< shared by the strategies' runs: crosses() counts into it
+  bool inOverhang_ = false;  ///< fillOverhang is running (no nested ledges)
+  bool polishing_ = false;   ///< polishStrayFans is re-filling (stray fans get ledges)
+  /// The points where the region a polish re-fill replaces touches itself (sorted): the
+  /// re-fill may have several fans there too (its caller checks the soup round them).
+  std::vector<PointId> pinchesAllowed_;
+  bool pinchesOnly(const std::vector<PointId>& pinched) const {
+    return std::all_of(pinched.begin(), pinched.end(), [&](PointId v) {
+      return std::binary_search(pinchesAllowed_.begin(), pinchesAllowed_.end(), v);
+    });
+  }
   bool seamFallbackMet_ = false;  ///< runFallback met a loop the seam fallback tries
   std::optional<std::pair<std::size_t, std::size_t>> knownDefects_;  ///< knownDefects()
   bool underBar_ = false;         ///< filling the two sides of a saddle's bridge under a bar
@@ -1610,7 +1619,7 @@ bool Sewer::fillWalls(const std::vector<PointId>& loop, int k, std::vector<Trian
   }
   pending_ = restore.before;  // the whole fill checked against the running fill it joins
   if (!loopRuns(loop, boundaryHalfEdges(fill)) || crossesSlab(fill, k) ||
-      !nonManifoldVertices(fill).empty() || !(2.0 * strayArea(fill, k) < strayBefore))
+      !pinchesOnly(nonManifoldVertices(fill)) || !(2.0 * strayArea(fill, k) < strayBefore))
     return fail();
   out.insert(out.end(), fill.begin(), fill.end());
   return true;
@@ -1980,8 +1989,26 @@ void Sewer::polishStrayFans() {
     const bool own = taken.size() == result_.steps[primary].end - result_.steps[primary].begin;
     const long euler = eulerCharacteristic(old);  // 1 for a disk, 0 for an annulus
     std::optional<std::vector<std::vector<PointId>>> loops;
-    if (!loop && joinLoops) loops = boundaryLoops(old);
-    const bool joining = !loop && loops && loops->size() >= 2 && loops->size() <= kJoinedLoops;
+    // A region whose boundary touches itself at a point (two of its fans meet there): its loops
+    // are walked as if each such pinch were cut apart into its fans, and the pinch counts as the
+    // points the cut would add (the sacrum of 001 at half the spacing, slices 159-160: a cap
+    // flat into the bone and the fan over it meet at one point).
+    std::size_t extraFans = 0;
+    std::vector<PointId> pinches;
+    if (!loop && joinLoops) {
+      loops = boundaryLoops(old);
+      if (!loops)
+        if (std::optional<PinchedLoops> cut = pinchedBoundaryLoops(old)) {
+          loops = std::move(cut->loops);
+          extraFans = cut->extraFans;
+          std::map<PointId, int> outs;
+          for (const auto& [from, to] : boundaryHalfEdges(old)) ++outs[from];
+          for (const auto& [v, n] : outs)
+            if (n > 1) pinches.push_back(v);
+        }
+    }
+    const bool joining =
+        !loop && loops && (loops->size() >= 2 || extraFans > 0) && loops->size() <= kJoinedLoops;
     const long boundaries = loop ? 1 : loops ? static_cast<long>(loops->size()) : 0;
     long parts = 1;
     if (joining) {
@@ -1990,8 +2017,12 @@ void Sewer::polishStrayFans() {
     }
     // Only the pieces the seeds started (one loop in all, parts is 1: no seed piece allowed).
     if (parts != 1 + static_cast<long>(seedPieces)) return false;
-    if ((!own || joining) && !(boundaries >= 1 && euler == 2 * parts - boundaries)) return false;
+    if ((!own || joining) &&
+        !(boundaries >= 1 && euler + static_cast<long>(extraFans) == 2 * parts - boundaries))
+      return false;
     // (The re-fill, below, must have Euler characteristic 2 - loops when joining.)
+    // A pinch stays one: the re-fill's fans there are as many as the region's (below), and no
+    // rung starts or ends on it.
     if (joining) {
       std::vector<PointId> joined = (*loops)[0];
       bool ok = true;
@@ -2028,6 +2059,7 @@ void Sewer::polishStrayFans() {
     std::vector<Triangle> fill;
     std::vector<std::vector<PointId>> polylines;
     bool branched = false;
+    pinchesAllowed_ = pinches;
     bool filled = fillJob(*loop, k, fill, polylines, branched);
     // A loop of more than two chains that the seam rules fill with a stray fan again: its walls
     // first (fillWalls), the rest as terrains.
@@ -2039,10 +2071,31 @@ void Sewer::polishStrayFans() {
       branched = filled;
       if (filled) polylines.push_back(*loop);
     }
+    pinchesAllowed_.clear();
+    // At a pinch the re-fill's fans must close the soup's round it into one: the rest of the
+    // soup's triangles there with the re-fill's are one fan.
+    auto pinchesClosed = [&] {
+      if (pinches.empty()) return true;
+      auto atPinch = [&](const Triangle& t) {
+        for (PointId v : t)
+          if (std::binary_search(pinches.begin(), pinches.end(), v)) return true;
+        return false;
+      };
+      std::vector<Triangle> around;
+      for (std::size_t t = 0; t < result_.soup.size(); ++t)
+        if (!(t < drop.size() && drop[t]) && !isTaken[t] && atPinch(result_.soup.triangles[t]))
+          around.push_back(result_.soup.triangles[t]);
+      for (const Triangle& t : fill)
+        if (atPinch(t)) around.push_back(t);
+      for (PointId v : nonManifoldVertices(around))
+        if (std::binary_search(pinches.begin(), pinches.end(), v)) return false;
+      return true;
+    };
     // The re-fill's border must be the loop, less the slits it walks both ways (a joining rung):
     // anything else would change what the rest of the soup is sewn to.
     if (!filled || 2.0 * measure(fill) >= before || !loopRuns(*loop, boundaryHalfEdges(fill)) ||
-        (joining && eulerCharacteristic(fill) != 2 - boundaries)) {
+        (joining && eulerCharacteristic(fill) != 2 - boundaries - static_cast<long>(extraFans)) ||
+        !pinchesClosed()) {
       if (filled) guard_.remove(fill);
       guard_.tryAdd(old);  // nothing else changed: its half-edges are free again
       for (auto& [pair, index] : indexBefore) slabIndex_[pair] = std::move(index);
@@ -2457,10 +2510,18 @@ bool Sewer::keyhole(std::vector<PointId>& loop, const std::vector<PointId>& othe
     std::sort(sorted.begin(), sorted.end());
     for (std::size_t i = 1; i < sorted.size(); ++i)
       if (sorted[i] == sorted[i - 1]) twice.push_back(sorted[i]);
+    // A point both loops have (a pinch of the region they bound) is no rung's end either.
+    std::vector<PointId> others = other;
+    std::sort(others.begin(), others.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    std::set_intersection(sorted.begin(), sorted.end(), others.begin(), others.end(),
+                          std::back_inserter(twice));
+    std::sort(twice.begin(), twice.end());
   }
   for (std::size_t i = 0; i < loop.size(); ++i) {
     if (std::binary_search(twice.begin(), twice.end(), loop[i])) continue;
     for (std::size_t j = 0; j < other.size(); ++j) {
+      if (std::binary_search(twice.begin(), twice.end(), other[j])) continue;
       const double d = distanceMm(cloud_, loop[i], other[j]);
       if (cloud_[loop[i]].slice != cloud_[other[j]].slice) {
         if (d < best) {

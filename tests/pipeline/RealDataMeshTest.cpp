@@ -111,10 +111,11 @@ INSTANTIATE_TEST_SUITE_P(RealData, PelvisMesh, ::testing::Values("001", "002"));
 
 // Issue 5's acceptance with the contour tolerance at half the in-plane spacing: far fewer
 // points and triangles, the same guarantees. 001's sacrum (label 1) is the one piece known to be
-// farther than a voxel diagonal (docs/method.md, stray fans: beside a notch whose opening moves
-// between slices 159 and 160, slice 159's rim of a block of bone is capped flat into the block
-// and slice 160's fanned across it): bounded here so it cannot grow unnoticed. Its Euler
-// characteristic is pinned at its full-resolution mesh's (the notch is a tunnel through the bone).
+// farther than a voxel diagonal (docs/method.md, stray fans: on slices 174-175, 1.79 mm; beside
+// the notch of slices 159-160 it was 4.65 mm until the region re-fill took a region whose
+// boundary touches itself at a point): bounded here so it cannot grow unnoticed. Its Euler
+// characteristic is pinned: -28, two handles more than its full-resolution mesh's -24 (the
+// region re-fill's two seed pieces there), so that any change to its topology is seen.
 class PelvisMeshSimplified : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PelvisMeshSimplified, EveryLargePieceStaysValidAndNearMarchingCubes) {
@@ -146,14 +147,15 @@ TEST_P(PelvisMeshSimplified, EveryLargePieceStaysValidAndNearMarchingCubes) {
         surfaceDistance({ours, m.sewing().soup.triangles}, {mc.positions, mc.triangles});
     std::printf("%s simplified label %2d: %zu triangles, Hausdorff %.2f mm (diagonal %.2f)\n",
                 GetParam().c_str(), label, r.triangles, d.hausdorffMm, diagonal);
-    EXPECT_LE(d.hausdorffMm, GetParam() == "001" && label == 1 ? 5.0 : diagonal);
+    EXPECT_LE(d.hausdorffMm, GetParam() == "001" && label == 1 ? 2.0 : diagonal);
     if (GetParam() == "001" && label == 1) {
-      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -24);
+      EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), -28);
       ++pinned;
     }
   }
   // Measured (2026-12-18): 001 label 1 8.5 mm (4.65 mm and Euler characteristic -24 since the
-  // region re-fill's seeds, 2026-12-21), its other large pieces 1.0-1.3 mm (diagonal 1.58 mm);
+  // region re-fill's seeds; 1.79 mm and -28 since it takes pinched regions, 2026-12-21), its
+  // other large pieces 1.0-1.3 mm (diagonal 1.58 mm);
   // 002 0.66-0.95 mm (1.33 mm); about 8.5 times fewer triangles than marching cubes.
   EXPECT_EQ(pinned, GetParam() == "001" ? 1u : 0u);
   EXPECT_GE(large, 4u);

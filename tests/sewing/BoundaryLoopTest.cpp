@@ -77,5 +77,38 @@ TEST(BoundaryLoop, LoopsOfAnAnnulusAndOfTwoDisks) {
   EXPECT_FALSE(boundaryLoops(std::vector<Triangle>{}));
 }
 
+TEST(BoundaryLoop, APinchedBoundaryIsWalkedFanByFan) {
+  // Two triangles meeting at point 0 only: cut apart there, two loops, one fan more.
+  const std::vector<Triangle> bowtie = {{0, 1, 2}, {0, 3, 4}};
+  const auto cut = pinchedBoundaryLoops(bowtie);
+  ASSERT_TRUE(cut);
+  EXPECT_EQ(1u, cut->extraFans);
+  ASSERT_EQ(2u, cut->loops.size());
+  // Each fan's way into 0 is followed by its own way out (2 -> 0 -> 1), never by the other
+  // fan's (2 -> 0 -> 3, a figure eight whose fill would leave 0 pinched).
+  std::vector<std::vector<PointId>> sorted = cut->loops;
+  for (auto& loop : sorted)
+    std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ((std::vector<PointId>{0, 1, 2}), sorted[0]);
+  EXPECT_EQ((std::vector<PointId>{0, 3, 4}), sorted[1]);
+  // A fan of two triangles round 0 and a third touching it at 0: the fan is one, with one way
+  // in and one way out.
+  const std::vector<Triangle> fanAndOne = {{0, 1, 2}, {0, 2, 3}, {0, 4, 5}};
+  const auto two = pinchedBoundaryLoops(fanAndOne);
+  ASSERT_TRUE(two);
+  EXPECT_EQ(1u, two->extraFans);
+  ASSERT_EQ(2u, two->loops.size());
+  EXPECT_EQ(4u + 3u, two->loops[0].size() + two->loops[1].size());
+  // No pinch: the loops of boundaryLoops, and no fan more.
+  const auto annulus = pinchedBoundaryLoops(kAnnulus);
+  ASSERT_TRUE(annulus);
+  EXPECT_EQ(0u, annulus->extraFans);
+  EXPECT_EQ(2u, annulus->loops.size());
+  // Two triangles running one edge the same way are no surface to walk.
+  EXPECT_FALSE(pinchedBoundaryLoops(std::vector<Triangle>{{0, 1, 2}, {0, 1, 3}}));
+  EXPECT_FALSE(pinchedBoundaryLoops(std::vector<Triangle>{}));
+}
+
 }  // namespace
 }  // namespace fm
