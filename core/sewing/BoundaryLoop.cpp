@@ -69,7 +69,10 @@ std::optional<PinchedLoops> pinchedBoundaryLoops(std::span<const Triangle> tris)
   std::map<PointId, std::size_t> outs;
   for (const auto& e : edges) ++outs[e.first];
   PinchedLoops out;
-  for (const auto& [v, n] : outs) out.extraFans += n - 1;
+  for (const auto& [v, n] : outs) {
+    out.extraFans += n - 1;
+    if (n > 1) out.pinches.push_back(v);  // std::map: in order
+  }
   // The way out of the fan that @p in (u -> v) enters: round v through the triangles, each
   // (x, v, y) entered by x -> v and left by v -> y, until v -> y has no triangle beyond it.
   auto wayOut = [&](const std::pair<PointId, PointId>& in) -> std::optional<PointId> {

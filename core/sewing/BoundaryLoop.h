@@ -33,8 +33,10 @@ struct PinchedLoops {
   std::vector<std::vector<PointId>> loops;
   /// Fans past the first at each pinch, summed: the points the cut would add.
   std::size_t extraFans = 0;
+  std::vector<PointId> pinches;  ///< the points where fans meet, sorted
 };
-/// nullopt unless the boundary is such loops (every boundary half-edge on one, no open end).
+/// nullopt unless the boundary is such loops (every boundary half-edge on one, no open end) and
+/// each half-edge is one triangle's (no degenerate triangle, no edge run twice one way).
 std::optional<PinchedLoops> pinchedBoundaryLoops(std::span<const Triangle> tris);
 
 /// Whether @p loop runs along exactly @p edges (boundaryHalfEdges of its fill): its consecutive

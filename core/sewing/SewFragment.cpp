@@ -833,9 +833,9 @@ class Sewer {
   /// the way a polygon with holes is made simple. Only a rung (ends on two slices) is a bridge
   /// when any pair is one: a chord within one slice would be walked twice by one chain. With no
   /// rung the closest pair is used when @p chordIfNoRung, else nothing is joined (false). With
-  /// @p simplePointsOnly, a point of @p loop walked twice (a bridge's end) is not joined to: on
-  /// which side of the bridge the other loop would go is not one place; nor is a point the two
-  /// loops share (a pinch), on either.
+  /// @p simplePointsOnly, a point either loop walks twice (a bridge's end, a pinch) is not joined
+  /// to: on which side of it the other loop would go is not one place; nor is a point the two
+  /// loops share (a pinch).
   bool keyhole(std::vector<PointId>& loop, const std::vector<PointId>& other, bool chordIfNoRung,
                bool simplePointsOnly = false) const;
   /// The final repair (SewingOptions::repairRounds): returns true when the soup is free of
@@ -2001,10 +2001,7 @@ void Sewer::polishStrayFans() {
         if (std::optional<PinchedLoops> cut = pinchedBoundaryLoops(old)) {
           loops = std::move(cut->loops);
           extraFans = cut->extraFans;
-          std::map<PointId, int> outs;
-          for (const auto& [from, to] : boundaryHalfEdges(old)) ++outs[from];
-          for (const auto& [v, n] : outs)
-            if (n > 1) pinches.push_back(v);
+          pinches = std::move(cut->pinches);
         }
     }
     const bool joining =
@@ -2021,8 +2018,8 @@ void Sewer::polishStrayFans() {
         !(boundaries >= 1 && euler + static_cast<long>(extraFans) == 2 * parts - boundaries))
       return false;
     // (The re-fill, below, must have Euler characteristic 2 - loops when joining.)
-    // A pinch stays one: the re-fill's fans there are as many as the region's (below), and no
-    // rung starts or ends on it.
+    // No rung starts or ends on a pinch (keyhole): the re-fill must meet it fan by fan as the
+    // region did, and the soup round it is checked to be one fan after (below).
     if (joining) {
       std::vector<PointId> joined = (*loops)[0];
       bool ok = true;
@@ -2510,10 +2507,14 @@ bool Sewer::keyhole(std::vector<PointId>& loop, const std::vector<PointId>& othe
     std::sort(sorted.begin(), sorted.end());
     for (std::size_t i = 1; i < sorted.size(); ++i)
       if (sorted[i] == sorted[i - 1]) twice.push_back(sorted[i]);
-    // A point both loops have (a pinch of the region they bound) is no rung's end either.
+    // A point @p other walks twice, or one both loops have (a pinch of the region they bound),
+    // is no rung's end either.
     std::vector<PointId> others = other;
     std::sort(others.begin(), others.end());
+    for (std::size_t j = 1; j < others.size(); ++j)
+      if (others[j] == others[j - 1]) twice.push_back(others[j]);
     sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    others.erase(std::unique(others.begin(), others.end()), others.end());
     std::set_intersection(sorted.begin(), sorted.end(), others.begin(), others.end(),
                           std::back_inserter(twice));
     std::sort(twice.begin(), twice.end());

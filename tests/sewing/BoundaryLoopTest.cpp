@@ -83,6 +83,7 @@ TEST(BoundaryLoop, APinchedBoundaryIsWalkedFanByFan) {
   const auto cut = pinchedBoundaryLoops(bowtie);
   ASSERT_TRUE(cut);
   EXPECT_EQ(1u, cut->extraFans);
+  EXPECT_EQ(std::vector<PointId>{0}, cut->pinches);
   ASSERT_EQ(2u, cut->loops.size());
   // Each fan's way into 0 is followed by its own way out (2 -> 0 -> 1), never by the other
   // fan's (2 -> 0 -> 3, a figure eight whose fill would leave 0 pinched).
@@ -100,6 +101,17 @@ TEST(BoundaryLoop, APinchedBoundaryIsWalkedFanByFan) {
   EXPECT_EQ(1u, two->extraFans);
   ASSERT_EQ(2u, two->loops.size());
   EXPECT_EQ(4u + 3u, two->loops[0].size() + two->loops[1].size());
+  // A band whose two ends meet at 0: one disk, its one loop through 0 twice (in from 3 and out
+  // to 5 at one end, in from 4 and out to 1 at the other).
+  const std::vector<Triangle> band = {{0, 1, 4}, {1, 2, 4}, {4, 2, 5}, {2, 3, 5}, {5, 3, 0}};
+  const auto once = pinchedBoundaryLoops(band);
+  ASSERT_TRUE(once);
+  EXPECT_EQ(1u, once->extraFans);
+  ASSERT_EQ(1u, once->loops.size());
+  std::vector<PointId> walk = once->loops[0];
+  std::rotate(walk.begin(), std::find(walk.begin(), walk.end(), PointId{1}), walk.end());
+  EXPECT_EQ((std::vector<PointId>{1, 2, 3, 0, 5, 4, 0}), walk);
+  EXPECT_FALSE(boundaryLoops(band)) << "its boundary is no simple loop";
   // No pinch: the loops of boundaryLoops, and no fan more.
   const auto annulus = pinchedBoundaryLoops(kAnnulus);
   ASSERT_TRUE(annulus);
