@@ -31,32 +31,6 @@ std::vector<std::pair<PointId, PointId>> boundaryHalfEdges(std::span<const Trian
   return edges;
 }
 
-std::optional<std::vector<std::vector<PointId>>> boundaryLoops(std::span<const Triangle> tris) {
-  const std::vector<std::pair<PointId, PointId>> edges = unsortedBoundaryHalfEdges(tris);
-  std::unordered_map<PointId, PointId> next;
-  for (const auto& [from, to] : edges)
-    if (!next.emplace(from, to).second) return std::nullopt;
-  if (next.empty()) return std::nullopt;
-  // Walked from each half-edge in the edge table's order, so the loops come out the same from
-  // run to run.
-  std::vector<std::vector<PointId>> loops;
-  std::unordered_map<PointId, char> walked;
-  for (const auto& [first, second] : edges) {
-    if (walked.count(first)) continue;
-    std::vector<PointId> loop{first};
-    walked.emplace(first, 1);
-    for (;;) {
-      const auto it = next.find(loop.back());
-      if (it == next.end()) return std::nullopt;  // a boundary that ends: not a loop
-      if (it->second == loop.front()) break;
-      if (!walked.emplace(it->second, 1).second) return std::nullopt;  // runs into another loop
-      loop.push_back(it->second);
-    }
-    loops.push_back(std::move(loop));
-  }
-  return loops;
-}
-
 std::optional<PinchedLoops> pinchedBoundaryLoops(std::span<const Triangle> tris) {
   const std::vector<std::pair<PointId, PointId>> edges = unsortedBoundaryHalfEdges(tris);
   if (edges.empty()) return std::nullopt;
@@ -87,6 +61,8 @@ std::optional<PinchedLoops> pinchedBoundaryLoops(std::span<const Triangle> tris)
     }
     return std::nullopt;
   };
+  // Walked from each half-edge in the edge table's order, so the loops come out the same from
+  // run to run.
   std::set<std::pair<PointId, PointId>> walked;
   for (const auto& first : edges) {
     if (walked.count(first)) continue;
@@ -102,6 +78,12 @@ std::optional<PinchedLoops> pinchedBoundaryLoops(std::span<const Triangle> tris)
     out.loops.push_back(std::move(loop));
   }
   return out;
+}
+
+std::optional<std::vector<std::vector<PointId>>> boundaryLoops(std::span<const Triangle> tris) {
+  std::optional<PinchedLoops> cut = pinchedBoundaryLoops(tris);
+  if (!cut || cut->extraFans > 0) return std::nullopt;
+  return std::move(cut->loops);
 }
 
 std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris) {

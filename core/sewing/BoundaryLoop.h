@@ -20,10 +20,6 @@ std::vector<std::pair<PointId, PointId>> boundaryHalfEdges(std::span<const Trian
 /// disk).
 std::optional<std::vector<PointId>> boundaryLoop(std::span<const Triangle> tris);
 
-/// The boundary of @p tris as loops, each in the order of its half-edges; nullopt unless every
-/// boundary point begins exactly one boundary half-edge (the loops are simple and apart).
-std::optional<std::vector<std::vector<PointId>>> boundaryLoops(std::span<const Triangle> tris);
-
 /// The boundary of @p tris as loops when it may touch itself at a point (a pinch: a point where
 /// two or more fans of @p tris meet, each with a boundary half-edge into it and one out).
 struct PinchedLoops {
@@ -38,6 +34,11 @@ struct PinchedLoops {
 /// nullopt unless the boundary is such loops (every boundary half-edge on one, no open end) and
 /// each half-edge is one triangle's (no degenerate triangle, no edge run twice one way).
 std::optional<PinchedLoops> pinchedBoundaryLoops(std::span<const Triangle> tris);
+
+/// The boundary of @p tris as loops, each in the order of its half-edges; nullopt unless every
+/// boundary point begins exactly one boundary half-edge (the loops are simple and apart): the
+/// pinched loops of a boundary with no pinch.
+std::optional<std::vector<std::vector<PointId>>> boundaryLoops(std::span<const Triangle> tris);
 
 /// Whether @p loop runs along exactly @p edges (boundaryHalfEdges of its fill): its consecutive
 /// points, less the slits it walks both ways (a fill joins a slit's two sides, so neither is on

@@ -1995,15 +1995,12 @@ void Sewer::polishStrayFans() {
     // flat into the bone and the fan over it meet at one point).
     std::size_t extraFans = 0;
     std::vector<PointId> pinches;
-    if (!loop && joinLoops) {
-      loops = boundaryLoops(old);
-      if (!loops)
-        if (std::optional<PinchedLoops> cut = pinchedBoundaryLoops(old)) {
-          loops = std::move(cut->loops);
-          extraFans = cut->extraFans;
-          pinches = std::move(cut->pinches);
-        }
-    }
+    if (!loop && joinLoops)
+      if (std::optional<PinchedLoops> cut = pinchedBoundaryLoops(old)) {
+        loops = std::move(cut->loops);
+        extraFans = cut->extraFans;
+        pinches = std::move(cut->pinches);
+      }
     const bool joining =
         !loop && loops && (loops->size() >= 2 || extraFans > 0) && loops->size() <= kJoinedLoops;
     const long boundaries = loop ? 1 : loops ? static_cast<long>(loops->size()) : 0;
@@ -2501,23 +2498,16 @@ bool Sewer::keyhole(std::vector<PointId>& loop, const std::vector<PointId>& othe
                     bool chordIfNoRung, bool simplePointsOnly) const {
   double best = std::numeric_limits<double>::infinity(), bestChord = best;
   std::size_t at = 0, from = 0, chordAt = 0, chordFrom = 0;
+  // The points the two loops walk twice between them: one loop's bridge ends and pinches, and
+  // the pinches they share.
   std::vector<PointId> twice;
   if (simplePointsOnly) {
     std::vector<PointId> sorted = loop;
+    sorted.insert(sorted.end(), other.begin(), other.end());
     std::sort(sorted.begin(), sorted.end());
     for (std::size_t i = 1; i < sorted.size(); ++i)
-      if (sorted[i] == sorted[i - 1]) twice.push_back(sorted[i]);
-    // A point @p other walks twice, or one both loops have (a pinch of the region they bound),
-    // is no rung's end either.
-    std::vector<PointId> others = other;
-    std::sort(others.begin(), others.end());
-    for (std::size_t j = 1; j < others.size(); ++j)
-      if (others[j] == others[j - 1]) twice.push_back(others[j]);
-    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-    others.erase(std::unique(others.begin(), others.end()), others.end());
-    std::set_intersection(sorted.begin(), sorted.end(), others.begin(), others.end(),
-                          std::back_inserter(twice));
-    std::sort(twice.begin(), twice.end());
+      if (sorted[i] == sorted[i - 1] && (twice.empty() || twice.back() != sorted[i]))
+        twice.push_back(sorted[i]);
   }
   for (std::size_t i = 0; i < loop.size(); ++i) {
     if (std::binary_search(twice.begin(), twice.end(), loop[i])) continue;

@@ -158,6 +158,16 @@ PointCloud maskStack(int nx, int ny, int top, const Inside& inside) {
   return test::makeStackCloud(loops, {1, 1, 1.5});
 }
 
+/// @p cloud meshed: a valid mesh of one component with every contour point a vertex.
+FragmentMesh meshedWhole(const PointCloud& cloud) {
+  FragmentMesh mesh = meshFragment(cloud);
+  const MeshReport r = validate(cloud, mesh.sewing.soup);
+  EXPECT_TRUE(r.valid());
+  EXPECT_EQ(1u, r.components);
+  EXPECT_EQ(cloud.size(), r.vertices);
+  return mesh;
+}
+
 TEST(Sewing, AFanOverALobeWithNothingAboveIsReplacedByTheLobeCappedFlat) {
   // A 30 x 30 mm block on slices 0..5; on slices 0..2 a U-shaped lobe juts out of its right side
   // (two arms round a notch open to the right). Above slice 2 the lobe ends: the true surface is
@@ -172,11 +182,7 @@ TEST(Sewing, AFanOverALobeWithNothingAboveIsReplacedByTheLobeCappedFlat) {
     };
   };
   const PointCloud cloud = maskStack(50, 32, 5, inside);
-  const FragmentMesh mesh = meshFragment(cloud);
-  const MeshReport r = validate(cloud, mesh.sewing.soup);
-  EXPECT_TRUE(r.valid());
-  EXPECT_EQ(1u, r.components);
-  EXPECT_EQ(cloud.size(), r.vertices);
+  const FragmentMesh mesh = meshedWhole(cloud);
   EXPECT_GE(mesh.sewing.counts.polishedFans, 1u);
   // Flat triangles on slice 2 over the lower arm (x 33..44.5, y 4.5..10.5 mm: 69 mm^2, less the
   // corner the ledge's chord cuts off: 51 mm^2 measured); a fan leaves none.
@@ -206,11 +212,7 @@ TEST(Sewing, ANotchWhoseOpeningMovesBetweenSlicesIsATunnelNotAFan) {
     };
   };
   const PointCloud cloud = maskStack(40, 30, 5, inside);
-  const FragmentMesh mesh = meshFragment(cloud);
-  const MeshReport r = validate(cloud, mesh.sewing.soup);
-  EXPECT_TRUE(r.valid());
-  EXPECT_EQ(1u, r.components);
-  EXPECT_EQ(cloud.size(), r.vertices);
+  const FragmentMesh mesh = meshedWhole(cloud);
   EXPECT_EQ(0, eulerCharacteristic(mesh.sewing.soup.triangles));
   // Whether every pixel within 1.5 voxels of @p c is bone (or every one empty) on both slices.
   const auto uniform = [&](const Vec2& c, bool bone) {
