@@ -83,6 +83,13 @@ void FragmentTable::rebuild() {
              "search may mend what a check finds; raise it, or set 0 for no "
              "limit"));
     }
+    if (const std::string why = m.emptyMeshReason(
+            document_.pipeline().options().contours.simplifyToleranceMm);
+        !why.empty()) {
+      // No surface to show or export: the row says why where its size is read.
+      triangles->setText(triangles->text() + QString::fromUtf8(" \u26a0"));
+      triangles->setToolTip(QString::fromStdString("Not meshed: " + why));
+    }
     setItem(row, Triangles, triangles);
     setItem(row, Closed, readOnly(m.report().closed ? tr("yes") : tr("no")));
     setItem(row, Manifold, readOnly(m.report().manifold ? tr("yes") : tr("no")));

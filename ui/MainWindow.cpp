@@ -337,16 +337,23 @@ void MainWindow::exportMeshes() {
   const QString folder = QFileDialog::getExistingDirectory(this, tr("Export into folder"));
   if (folder.isEmpty()) return;
   std::vector<std::size_t> which;
+  std::size_t empty = 0;  // pieces whose sewing left no triangle: no file to write
   if (selected->isChecked() && document_.currentPiece() >= 0) {
     which.push_back(std::size_t(document_.currentPiece()));
   } else {
-    for (std::size_t i = 0; i < document_.pipeline().pieces().size(); ++i) which.push_back(i);
+    for (std::size_t i = 0; i < document_.pipeline().pieces().size(); ++i)
+      if (document_.pipeline().pieces()[i]->sewing().soup.size() > 0)
+        which.push_back(i);
+      else
+        ++empty;
   }
   try {
     const auto files = exportPieces(document_.pipeline(), which, folder.toStdString(),
                                     MeshFormat(format->currentIndex()),
                                     frame->currentIndex() == 0 ? Frame::Lps : Frame::Ras);
-    status_->setText(tr("Exported %1 meshes into %2").arg(files.size()).arg(folder));
+    status_->setText(
+        tr("Exported %1 meshes into %2").arg(files.size()).arg(folder) +
+        (empty ? tr(" (%1 pieces with no triangle left out: see their rows)").arg(empty) : ""));
   } catch (const std::exception& e) {
     showError(tr("Export failed"), QString::fromUtf8(e.what()) + tr("\n\nChoose another folder."));
   }

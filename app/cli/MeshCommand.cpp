@@ -70,7 +70,13 @@ json patchJson(const FragmentMesher& m) {
 }
 
 // How far apart the two surfaces are, each way, and where: a planner looks there first.
-json distanceJson(const DistanceReport& d, Frame frame) {
+// None when our mesh has no triangles: the keys stay, null.
+json distanceJson(const std::optional<DistanceReport>& measured, Frame frame) {
+  if (!measured)
+    return {{"hausdorff_mm", nullptr},        {"mean_distance_mm", nullptr},
+            {"mesh_to_mc_mm", nullptr},       {"mc_to_mesh_mm", nullptr},
+            {"farthest_on_mesh_mm", nullptr}, {"farthest_on_mc_mm", nullptr}};
+  const DistanceReport& d = *measured;
   const auto point = [frame](const Vec3& p) {
     const Vec3 q = inFrame(p, frame);
     return json::array({q.x(), q.y(), q.z()});
@@ -197,12 +203,17 @@ void runMesh(const MeshFlags& flags) {
       totals["valid"] = totals["valid"].get<int>() + 1;
     } else {
       pj["mesh_file"] = nullptr;
-      pj["error"] =
-          std::string(
-              "the mesh failed validation (see closed/manifold/self_intersections); not exported") +
-          (m.sewing().counts.workLimitReached
-               ? "; its sewing stopped at its work limit (raise --sewing-effort)"
-               : "");
+      pj["error"] = r.triangles == 0 ? m.emptyMeshReason(options.contours.simplifyToleranceMm)
+                                     : std::string(
+                                           "the mesh failed validation (see "
+                                           "closed/manifold/self_intersections); not exported") +
+                                           (m.sewing().counts.workLimitReached
+                                                ? "; its sewing stopped at its work limit (raise "
+                                                  "--sewing-effort)"
+                                                : "");
+      if (r.triangles == 0)
+        std::fprintf(stderr, "fragmesh-cli: label %d piece %d not meshed: %s\n", m.contours().label,
+                     m.contours().piece, pj["error"].get<std::string>().c_str());
       allValid = false;
     }
     char mcText[96] = "";
@@ -223,9 +234,12 @@ void runMesh(const MeshFlags& flags) {
       pj["mc"].update(distanceJson(mc.distance, frame));
       totals["mc_triangles"] = totals["mc_triangles"].get<std::size_t>() + mc.triangles;
       totals["mc_seconds"] = totals["mc_seconds"].get<double>() + mc.seconds;
+      const auto hausdorff = [](const std::optional<DistanceReport>& d) {
+        return d ? d->hausdorffMm : std::nan("");
+      };
       std::snprintf(mcText, sizeof mcText, " %9zu %7.2f %9.3f %10.2f %9.3f", mc.triangles,
-                    mc.volumeMm3 / 1000, mc.distance.hausdorffMm, mc.outer.volumeMm3 / 1000,
-                    mc.outer.distance.hausdorffMm);
+                    mc.volumeMm3 / 1000, hausdorff(mc.distance), mc.outer.volumeMm3 / 1000,
+                    hausdorff(mc.outer.distance));
     }
     std::printf("%5d %5d %9lld %8zu %8zu %9zu %6s %8s %5zu %10.2f%s\n", m.contours().label,
                 m.contours().piece, static_cast<long long>(m.contours().voxels), m.cloud().size(),

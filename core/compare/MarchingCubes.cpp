@@ -80,7 +80,11 @@ McComparison compareWithMarchingCubes(const PieceMask& piece, const GridFrame& f
   c.vertices = mc.positions.size();
   c.seconds = mc.seconds;
   c.volumeMm3 = signedVolume(mc.positions, mc.triangles);
-  c.distance = surfaceDistance(ours, SurfaceView{mc.positions, mc.triangles}, options);
+  const auto distance = [&](const McSurface& to) -> std::optional<DistanceReport> {
+    if (ours.triangles.empty() || to.triangles.empty()) return std::nullopt;
+    return surfaceDistance(ours, SurfaceView{to.positions, to.triangles}, options);
+  };
+  c.distance = distance(mc);
   PieceMask filled = piece;
   filled.mask = fillHolesPerSlice(*piece.mask);
   const McSurface outer = marchingCubes(filled, frame);
@@ -91,7 +95,7 @@ McComparison compareWithMarchingCubes(const PieceMask& piece, const GridFrame& f
   c.outer.voxelVolumeMm3 = double(count) * frame.spacing.prod();
   c.outer.triangles = outer.triangles.size();
   c.outer.volumeMm3 = signedVolume(outer.positions, outer.triangles);
-  c.outer.distance = surfaceDistance(ours, SurfaceView{outer.positions, outer.triangles}, options);
+  c.outer.distance = distance(outer);
   return c;
 }
 

@@ -6,6 +6,8 @@
 #include "core/mesh/Distance.h"
 #include "core/mesh/TriangleSoup.h"
 
+#include <optional>
+
 namespace fm {
 
 struct McSurface {
@@ -29,15 +31,17 @@ struct McMeasures {
   /// a few voxels thin the two surfaces part from it in opposite ways (MC keeps voxels apart
   /// where they touch only at an edge or a corner; our contours and rulings join them).
   double voxelVolumeMm3 = 0;
-  DistanceReport distance;  ///< ours (A) against MC (B), mm
+  /// Ours (A) against MC (B), mm; none when either surface has no triangles (a piece whose
+  /// sewing left nothing: there is no distance to a surface that is not there).
+  std::optional<DistanceReport> distance;
 };
 
 struct McComparison {
   std::size_t triangles = 0;
   std::size_t vertices = 0;
   double seconds = 0;
-  double volumeMm3 = 0;     ///< enclosed by the MC surface (outward normals, positive)
-  DistanceReport distance;  ///< ours (A) against MC (B), mm
+  double volumeMm3 = 0;  ///< enclosed by the MC surface (outward normals, positive)
+  std::optional<DistanceReport> distance;  ///< ours (A) against MC (B), mm; as McMeasures's
   /// The same against MC on the slice-filled mask (marchingCubesOfOuterContours). The method
   /// removes every inner contour (paper §2.1: the mesh has no triangles inside the bone), so the
   /// cavity surfaces MC builds on the raw mask (marrow spaces, holes closed within a slice) have

@@ -251,6 +251,14 @@ MeshFormat formatOf(const std::filesystem::path& target, const ExportOptions& op
   return *format;
 }
 
+/// A mesh with no triangles is no surface: written, it would look like an export that worked.
+void refuseEmpty(std::size_t triangles, const std::filesystem::path& target) {
+  if (triangles == 0)
+    throw InputError("the mesh for " + target.string() +
+                     " has no triangles: nothing was written (its piece was not meshed; see its "
+                     "report for why)");
+}
+
 void writeBytes(const std::filesystem::path& target, const std::string& bytes,
                 const ExportOptions& options) {
   AtomicWriteOptions atomic;
@@ -269,6 +277,7 @@ void exportMesh(const TriMesh& mesh, const std::filesystem::path& target,
   const MeshFormat format = formatOf(target, options);
   // Refused before encoding: a protected target is an error whatever the mesh.
   refuseProtectedTarget(target, options.protectedPaths);
+  refuseEmpty(mesh.n_faces(), target);
   writeBytes(target, encode(fromOpenMesh(mesh), format, options.frame, options.description),
              options);
 }
@@ -277,6 +286,7 @@ void exportMesh(const PointCloud& cloud, const TriangleSoup& soup,
                 const std::filesystem::path& target, const ExportOptions& options) {
   const MeshFormat format = formatOf(target, options);
   refuseProtectedTarget(target, options.protectedPaths);
+  refuseEmpty(soup.size(), target);
   writeBytes(target, encode(arraysOf(cloud, soup), format, options.frame, options.description),
              options);
 }

@@ -51,7 +51,8 @@ struct ExportOptions {
 /// Vertex point ids and slices, and face cones and steps, are written where the format can hold
 /// them and the mesh has them (see MeshTypes.h); -1 stands for a missing value.
 /// @param mesh  triangles only (other faces are fanned)
-/// @throws InputError for an unknown extension with no format given, or a protected target.
+/// @throws InputError for an unknown extension with no format given, a protected target, or a
+///         mesh with no triangles.
 /// @throws IoError when the file cannot be written; the target is then left as it was.
 void exportMesh(const TriMesh& mesh, const std::filesystem::path& target,
                 const ExportOptions& options = {});
@@ -59,7 +60,8 @@ void exportMesh(const TriMesh& mesh, const std::filesystem::path& target,
 /// Exports a triangle soup over @p cloud as it is, manifold or not: the used points become the
 /// vertices (with their point ids and slices). Meant for looking at a mesh that failed
 /// validation; a valid mesh goes through toOpenMesh() and the overload above.
-/// @throws InputError for an id out of range, an unknown extension or a protected target.
+/// @throws InputError for an id out of range, an unknown extension, a protected target or a soup
+///         with no triangles.
 /// @throws IoError when the file cannot be written.
 void exportMesh(const PointCloud& cloud, const TriangleSoup& soup,
                 const std::filesystem::path& target, const ExportOptions& options = {});

@@ -6,6 +6,8 @@
 #include <tbb/parallel_for.h>
 #include <algorithm>
 #include <chrono>
+#include <limits>
+#include <sstream>
 #include <utility>
 
 namespace fm {
@@ -172,6 +174,32 @@ void FragmentMesher::validateMesh(const PipelineOptions& options) {
   if (!sewing_.crossingMemo.empty()) crossings_ = std::move(sewing_.crossingMemo);
   sewing_.crossingMemo = {};
   report_ = validate(cloud_, sewing_.soup, options.validation, &crossings_);
+}
+
+std::string FragmentMesher::emptyMeshReason(double toleranceMm) const {
+  if (!sewing_.soup.triangles.empty()) return {};
+  int first = std::numeric_limits<int>::max(), last = std::numeric_limits<int>::min();
+  for (const Contour& c : contours_.contours) {
+    first = std::min(first, c.slice);
+    last = std::max(last, c.slice);
+  }
+  std::ostringstream why;
+  why << "its sewing left no triangle: ";
+  const std::size_t contours = contours_.contours.size();
+  if (contours > 0 && sewing_.counts.flatContours == contours)
+    // Every contour was capped on both sides and left out (SewingCounts::flatContours).
+    why << "each of its " << contours << " contours (slices " << first << "-" << last << ", "
+        << contours_.voxels
+        << " voxels) was left out as a flat sliver, sewn to no contour of a neighbouring slice, "
+           "so no surface is left";
+  else
+    why << "its " << contours << " contours (slices " << first << "-" << last << ", "
+        << contours_.voxels << " voxels) gave no surface";
+  if (toleranceMm > 0)
+    why << "; the contours were simplified at a tolerance of " << toleranceMm
+        << " mm: a lower tolerance keeps more of them (0 keeps every point)";
+  why << "; if this piece matters, check the segmentation round it";
+  return why.str();
 }
 
 }  // namespace fm

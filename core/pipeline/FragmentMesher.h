@@ -39,6 +39,10 @@ class FragmentMesher {
   const PatchStats& patchStats() const { return patchStats_; }
   const SewingResult& sewing() const { return sewing_; }
   const MeshReport& report() const { return report_; }
+  /// Why the sewing left no triangle, naming the cause and what to do, for the report and the
+  /// viewer; empty while the mesh has triangles. @p toleranceMm is the contour tolerance the
+  /// contours were simplified with (ContourOptions::simplifyToleranceMm).
+  std::string emptyMeshReason(double toleranceMm) const;
   /// The crossing pairs of the last soup validated (CrossingMemo.h), for the tests.
   const CrossingMemo& crossings() const { return crossings_; }
   /// How many leaves the last clustering took the clusters of from the one before (their points

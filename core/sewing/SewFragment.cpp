@@ -124,6 +124,7 @@ bool insideGrid(const PointCloud& cloud, const Vec2& p, std::span<const PointId>
   return in;
 }
 
+/// Whether a vertex of one contour lies inside the other (on its boundary counted either way).
 bool overlap(const PointCloud& cloud, const std::vector<PointId>& a,
              const std::vector<PointId>& b) {
   for (PointId v : a)
@@ -212,10 +213,41 @@ std::optional<Vec2> interiorPoint(const PointCloud& cloud, std::span<const Point
   return gridCentroid(cloud, ears->front());
 }
 
+/// Whether an edge of @p a and an edge of @p b cross at a point inside both (neither passing
+/// through an end of the other). The regions of two simple polygons overlap round such a point
+/// even when no corner of either lies inside the other: two bars crossing, which simplified
+/// contours make of voxel runs (each side keeps its two ends only). Only the edges whose boxes
+/// meet the other contour's box are paired.
+bool edgesCrossProperly(const PointCloud& cloud, std::span<const PointId> a,
+                        std::span<const PointId> b) {
+  const auto boxOf = [&](std::span<const PointId> loop) {
+    Eigen::AlignedBox2d box;
+    for (PointId v : loop) box.extend(cloud[v].grid);
+    return box;
+  };
+  const auto edgesNear = [&](std::span<const PointId> loop, const Eigen::AlignedBox2d& box) {
+    std::vector<std::pair<Vec2, Vec2>> edges;
+    for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+      const Vec2 &p = cloud[loop[j]].grid, &q = cloud[loop[i]].grid;
+      if (box.intersects(Eigen::AlignedBox2d(p.cwiseMin(q), p.cwiseMax(q))))
+        edges.emplace_back(p, q);
+    }
+    return edges;
+  };
+  const auto ofA = edgesNear(a, boxOf(b)), ofB = edgesNear(b, boxOf(a));
+  const auto opposite = [](double x, double y) { return (x < 0 && y > 0) || (x > 0 && y < 0); };
+  for (const auto& [p, q] : ofA)
+    for (const auto& [c, d] : ofB)
+      if (opposite(orient(p, q, c), orient(p, q, d)) && opposite(orient(c, d, p), orient(c, d, q)))
+        return true;
+  return false;
+}
+
 /// Whether the regions of two contours of adjacent slices overlap in projection, touching at
 /// boundary points not counted (a contour meeting another at one corner faces nothing): a
-/// vertex of one strictly inside the other, or, for contours whose vertices all lie on each
-/// other's boundary (the same polygon on both slices), an inner point of one inside the other.
+/// vertex of one strictly inside the other, two edges crossing (edgesCrossProperly), or, for
+/// contours whose vertices all lie on each other's boundary (the same polygon on both slices),
+/// an inner point of one inside the other.
 bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
                       std::span<const PointId> b) {
   for (PointId v : a)
@@ -224,7 +256,7 @@ bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
     if (strictlyInsideGrid(cloud, cloud[v].grid, a)) return true;
   if (const auto p = interiorPoint(cloud, a); p && strictlyInsideGrid(cloud, *p, b)) return true;
   if (const auto p = interiorPoint(cloud, b); p && strictlyInsideGrid(cloud, *p, a)) return true;
-  return false;
+  return edgesCrossProperly(cloud, a, b);
 }
 
 /// Added to the length of a saddle's bridge between two points of one contour (fillHole): far
@@ -2701,28 +2733,55 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
       if (!joined[a]) rest.push_back(std::move(whole[a]));
     whole = std::move(rest);
   }
-  bool changed = true;
-  while (changed && !whole.empty()) {
-    changed = false;
-    for (std::size_t w = 0; w < whole.size() && !changed; ++w) {
-      for (std::vector<PointId>& loop : open)
-        if (overlap(cloud_, whole[w], loop)) {
-          keyhole(loop, whole[w], true);
-          whole.erase(whole.begin() + static_cast<long>(w));
-          changed = true;
-          break;
-        }
-      if (changed) break;
-      for (std::size_t u = 0; u < whole.size(); ++u)
-        if (sliceOf(whole[u]) != sliceOf(whole[w]) && overlap(cloud_, whole[w], whole[u])) {
-          std::vector<PointId> loop = whole[u];
-          keyhole(loop, whole[w], true);
-          open.push_back(std::move(loop));
-          whole.erase(whole.begin() + static_cast<long>(std::max(u, w)));
-          whole.erase(whole.begin() + static_cast<long>(std::min(u, w)));
-          changed = true;
-          break;
-        }
+  // Paired where a vertex of one lies inside the other; then two whole contours of the two
+  // slices whose edges cross each other and nothing else (edgesCrossProperly: two bars
+  // crossing, once simplified), a ring. Before, both were capped on either side, flat slivers:
+  // abdomen-ct at half its spacing (--tolerance 1.5) had a piece with no triangle left. Any
+  // crossing counted in the first pass, with the keyholes it makes between a contour and a hole,
+  // left abdomen-ct label 6 there with 3 crossing pairs after every strategy; as rings only, it
+  // is valid and 4.56 mm from marching cubes (7.74 before).
+  for (const bool crossing : {false, true}) {
+    // In the second pass only two whole contours that cross each other and nothing else.
+    const auto crossesOnly = [&](const std::vector<PointId>& a, const std::vector<PointId>& b) {
+      if (!edgesCrossProperly(cloud_, a, b)) return false;
+      for (const std::vector<PointId>& loop : open)
+        if (edgesCrossProperly(cloud_, a, loop) || edgesCrossProperly(cloud_, b, loop))
+          return false;
+      for (const std::vector<PointId>& c : whole) {
+        if (&c == &a || &c == &b) continue;
+        if ((sliceOf(c) != sliceOf(a) && edgesCrossProperly(cloud_, a, c)) ||
+            (sliceOf(c) != sliceOf(b) && edgesCrossProperly(cloud_, b, c)))
+          return false;
+      }
+      return true;
+    };
+    const auto faces = [&](const std::vector<PointId>& a, const std::vector<PointId>& b) {
+      return overlap(cloud_, a, b) ||
+             (crossing && &b != &a && sliceOf(a) != sliceOf(b) && crossesOnly(a, b));
+    };
+    bool changed = true;
+    while (changed && !whole.empty()) {
+      changed = false;
+      for (std::size_t w = 0; w < whole.size() && !changed; ++w) {
+        for (std::vector<PointId>& loop : open)
+          if (faces(whole[w], loop)) {
+            keyhole(loop, whole[w], true);
+            whole.erase(whole.begin() + static_cast<long>(w));
+            changed = true;
+            break;
+          }
+        if (changed) break;
+        for (std::size_t u = 0; u < whole.size(); ++u)
+          if (sliceOf(whole[u]) != sliceOf(whole[w]) && faces(whole[w], whole[u])) {
+            std::vector<PointId> loop = whole[u];
+            keyhole(loop, whole[w], true);
+            open.push_back(std::move(loop));
+            whole.erase(whole.begin() + static_cast<long>(std::max(u, w)));
+            whole.erase(whole.begin() + static_cast<long>(std::min(u, w)));
+            changed = true;
+            break;
+          }
+      }
     }
   }
   for (const std::vector<PointId>& contour : whole)

@@ -3,6 +3,7 @@
 #include "core/compare/MarchingCubes.h"
 #include "core/imaging/GridConversion.h"
 #include "core/mesh/Distance.h"
+#include "core/mesh/Export.h"
 #include "core/mesh/SelfIntersection.h"
 #include "core/mesh/Validate.h"
 #include "core/patches/IsolatedRuns.h"
@@ -15,6 +16,7 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <utility>
 #include <vector>
 
@@ -454,8 +456,85 @@ TEST(Pipeline, MarchingCubesComparisonCountsTheOuterSolidsVoxels) {
   EXPECT_LT(c.volumeMm3, c.outer.volumeMm3) << "the raw mask's cavity";
   // The cavity's surface is the raw comparison's farthest part from ours, which has none there.
   const Vec3 centre = m.cloud().frame.toPhysical(6.5, 5.5, 4.0);
-  EXPECT_EQ(c.distance.hausdorffMm, c.distance.maxBToAMm);
-  EXPECT_LT((c.distance.farthestOnB - centre).norm(), 3.0);
+  ASSERT_TRUE(c.distance && c.outer.distance);
+  EXPECT_EQ(c.distance->hausdorffMm, c.distance->maxBToAMm);
+  EXPECT_LT((c.distance->farthestOnB - centre).norm(), 3.0);
+}
+
+TEST(Pipeline, ContoursThatCrossWithNoCornerInsideTheOtherAreSewn) {
+  // A bar along i on slice 1 and a bar along j on slice 2, one voxel wide, crossing at one
+  // voxel (the piece's only face between the slices). Simplified, each bar keeps only its end
+  // points: no corner of one lies inside the other, yet their regions overlap where the edges
+  // cross. Taken for contours that face nothing, both were capped on both sides as flat
+  // slivers, and the piece had no triangle (abdomen-ct at half its spacing has such pieces).
+  Pipeline p;
+  PipelineOptions o = p.options();
+  o.contours.simplifyToleranceMm = 0.25;
+  p.setOptions(o);
+  runOnBoxes(p, {12, 12, 5}, {{2, 9, 5, 6, 1, 2}, {5, 6, 2, 9, 2, 3}});
+  ASSERT_EQ(p.pieces().size(), 1u);
+  const FragmentMesher& m = *p.pieces().front();
+  EXPECT_EQ(m.cloud().size(), 12u) << "six points a bar";
+  EXPECT_EQ(m.sewing().counts.flatContours, 0u);
+  EXPECT_TRUE(m.report().valid());
+  EXPECT_EQ(m.report().vertices, m.cloud().size());
+  EXPECT_EQ(m.emptyMeshReason(0.25), "");
+}
+
+TEST(Pipeline, APieceTheSewingLeavesEmptyIsNamedNotMeasuredNorExported) {
+  // Two squares on neighbouring slices whose regions do not overlap (not one piece of a label
+  // map, whose pieces join slices through faces; given to the mesher as one piece): each contour
+  // faces nothing, is a flat sliver, and no triangle is left.
+  LabelGrid labels;
+  labels.size = {12, 12, 4};
+  labels.voxels.assign(labels.count(), 0);
+  for (int j = 2; j < 4; ++j)
+    for (int i = 2; i < 4; ++i) labels.at(i, j, 1) = labels.at(i + 5, j + 5, 2) = 1;
+  const LabelImage::Pointer image = toItkImage(labels);
+  FragmentContours f;
+  ContourOptions all;
+  all.minPieceVoxels = 1;
+  for (const FragmentContours& c : extractContours(*image, all)) {
+    f.frame = c.frame;
+    f.contours.insert(f.contours.end(), c.contours.begin(), c.contours.end());
+    f.voxels += c.voxels;
+  }
+  ASSERT_EQ(f.contours.size(), 2u);
+  FragmentMesher m(std::move(f));
+  m.update(PipelineOptions{});
+  EXPECT_EQ(m.report().triangles, 0u);
+  EXPECT_FALSE(m.report().valid());
+  const std::string why = m.emptyMeshReason(0.0);
+  EXPECT_NE(why.find("no triangle"), std::string::npos) << why;
+  EXPECT_NE(why.find("flat sliver"), std::string::npos) << why;
+  EXPECT_NE(why.find("slices 1-2"), std::string::npos) << why;
+  EXPECT_EQ(why.find("tolerance"), std::string::npos) << why;
+  EXPECT_NE(m.emptyMeshReason(1.5).find("tolerance of 1.5 mm"), std::string::npos);
+  // Nor is an empty file written.
+  const auto target = std::filesystem::path(FRAGMESH_TEST_BINARY_DIR) / "empty-piece.stl";
+  std::filesystem::remove(target);
+  EXPECT_THROW(exportMesh(m.cloud(), m.sewing().soup, target), InputError);
+  EXPECT_FALSE(std::filesystem::exists(target));
+}
+
+TEST(Pipeline, MarchingCubesMakesUpNoDistanceToAnEmptySurface) {
+  Pipeline p;
+  runOnBoxes(p, {10, 10, 6}, {{2, 6, 2, 6, 1, 4}});
+  ASSERT_EQ(p.pieces().size(), 1u);
+  const McComparison c = compareWithMarchingCubes(p.mask(0), p.pieces().front()->cloud().frame,
+                                                  {std::span<const Vec3>{}, {}});
+  EXPECT_GT(c.triangles, 0u);
+  EXPECT_GT(c.volumeMm3, 0.0);
+  EXPECT_FALSE(c.distance);
+  EXPECT_FALSE(c.outer.distance);
+}
+
+TEST(Pipeline, AMeshedPieceHasNoEmptyMeshReason) {
+  Pipeline p;
+  runOnBoxes(p, {10, 10, 6}, {{2, 6, 2, 6, 1, 4}});
+  ASSERT_EQ(p.pieces().size(), 1u);
+  ASSERT_TRUE(p.pieces().front()->report().valid());
+  EXPECT_EQ(p.pieces().front()->emptyMeshReason(0.5), "");
 }
 
 /// Our volume and marching cubes' (on the slice-filled mask) for label 1 over @p boxes, each
