@@ -83,12 +83,15 @@ void FragmentTable::rebuild() {
              "search may mend what a check finds; raise it, or set 0 for no "
              "limit"));
     }
-    if (const std::string why = m.emptyMeshReason(
-            document_.pipeline().options().contours.simplifyToleranceMm);
+    if (const std::string why =
+            m.emptyMeshReason(document_.pipeline().options().contours.simplifyToleranceMm);
         !why.empty()) {
       // No surface to show or export: the row says why where its size is read.
-      triangles->setText(triangles->text() + QString::fromUtf8(" \u26a0"));
-      triangles->setToolTip(QString::fromStdString("Not meshed: " + why));
+      if (!m.sewing().counts.workLimitReached)
+        triangles->setText(triangles->text() + QString::fromUtf8(" \u26a0"));
+      const QString tip = tr("Not meshed: %1").arg(QString::fromStdString(why));
+      triangles->setToolTip(triangles->toolTip().isEmpty() ? tip
+                                                           : triangles->toolTip() + "\n\n" + tip);
     }
     setItem(row, Triangles, triangles);
     setItem(row, Closed, readOnly(m.report().closed ? tr("yes") : tr("no")));

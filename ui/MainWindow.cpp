@@ -339,6 +339,14 @@ void MainWindow::exportMeshes() {
   std::vector<std::size_t> which;
   std::size_t empty = 0;  // pieces whose sewing left no triangle: no file to write
   if (selected->isChecked() && document_.currentPiece() >= 0) {
+    const FragmentMesher& m = *document_.pipeline().pieces()[std::size_t(document_.currentPiece())];
+    if (const std::string why =
+            m.emptyMeshReason(document_.pipeline().options().contours.simplifyToleranceMm);
+        !why.empty()) {
+      showError(tr("Nothing to export"),
+                tr("This fragment has no mesh: %1.").arg(QString::fromStdString(why)));
+      return;
+    }
     which.push_back(std::size_t(document_.currentPiece()));
   } else {
     for (std::size_t i = 0; i < document_.pipeline().pieces().size(); ++i)

@@ -109,9 +109,11 @@ void runBench(const BenchFlags& flags) {
     for (Stage s : {Stage::Tree, Stage::Clusters, Stage::Patches, Stage::Sewing})
       ours += m.seconds()[index(s)];
     for (std::size_t s = 0; s < kStageCount; ++s) sum[s] += m.seconds()[s];
+    // A piece the sewing left empty has no file to write (exportMesh refuses it): 0 s.
     const auto te = Clock::now();
-    exportMesh(m.cloud(), m.sewing().soup, scratch / "piece.stl", {});
-    const double exportSeconds = since(te);
+    if (m.sewing().soup.size() > 0)
+      exportMesh(m.cloud(), m.sewing().soup, scratch / "piece.stl", {});
+    const double exportSeconds = m.sewing().soup.size() > 0 ? since(te) : 0.0;
     const McSurface mc = marchingCubes(pipeline.mask(i), m.cloud().frame);
     oursTotal += ours;
     mcTotal += mc.seconds;

@@ -70,7 +70,8 @@ json patchJson(const FragmentMesher& m) {
 }
 
 // How far apart the two surfaces are, each way, and where: a planner looks there first.
-// None when our mesh has no triangles: the keys stay, null.
+// None when either surface has no triangle (ours, for a piece the sewing left empty): the keys
+// stay, null.
 json distanceJson(const std::optional<DistanceReport>& measured, Frame frame) {
   if (!measured)
     return {{"hausdorff_mm", nullptr},        {"mean_distance_mm", nullptr},

@@ -255,8 +255,7 @@ MeshFormat formatOf(const std::filesystem::path& target, const ExportOptions& op
 void refuseEmpty(std::size_t triangles, const std::filesystem::path& target) {
   if (triangles == 0)
     throw InputError("the mesh for " + target.string() +
-                     " has no triangles: nothing was written (its piece was not meshed; see its "
-                     "report for why)");
+                     " has no triangles: nothing was written (its piece was not meshed)");
 }
 
 void writeBytes(const std::filesystem::path& target, const std::string& bytes,

@@ -178,6 +178,7 @@ void FragmentMesher::validateMesh(const PipelineOptions& options) {
 
 std::string FragmentMesher::emptyMeshReason(double toleranceMm) const {
   if (!sewing_.soup.triangles.empty()) return {};
+  if (contours_.contours.empty()) return "it has no contour to sew";
   int first = std::numeric_limits<int>::max(), last = std::numeric_limits<int>::min();
   for (const Contour& c : contours_.contours) {
     first = std::min(first, c.slice);
@@ -186,7 +187,7 @@ std::string FragmentMesher::emptyMeshReason(double toleranceMm) const {
   std::ostringstream why;
   why << "its sewing left no triangle: ";
   const std::size_t contours = contours_.contours.size();
-  if (contours > 0 && sewing_.counts.flatContours == contours)
+  if (contours > 0 && sewing_.counts.flatContours >= contours)
     // Every contour was capped on both sides and left out (SewingCounts::flatContours).
     why << "each of its " << contours << " contours (slices " << first << "-" << last << ", "
         << contours_.voxels

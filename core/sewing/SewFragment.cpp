@@ -2741,7 +2741,8 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
   // left abdomen-ct label 6 there with 3 crossing pairs after every strategy; as rings only, it
   // is valid and 4.56 mm from marching cubes (7.74 before).
   for (const bool crossing : {false, true}) {
-    // In the second pass only two whole contours that cross each other and nothing else.
+    // In the second pass also two whole contours of the two slices that cross each other and
+    // nothing else (no hole's loop, no other whole contour); a hole is joined by overlap only.
     const auto crossesOnly = [&](const std::vector<PointId>& a, const std::vector<PointId>& b) {
       if (!edgesCrossProperly(cloud_, a, b)) return false;
       for (const std::vector<PointId>& loop : open)
@@ -2755,16 +2756,21 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
       }
       return true;
     };
-    const auto faces = [&](const std::vector<PointId>& a, const std::vector<PointId>& b) {
-      return overlap(cloud_, a, b) ||
-             (crossing && &b != &a && sliceOf(a) != sliceOf(b) && crossesOnly(a, b));
+    const auto wholeFaces = [&](const std::vector<PointId>& a, const std::vector<PointId>& b) {
+      return overlap(cloud_, a, b) || (crossing && crossesOnly(a, b));
     };
+    // The first pass left no pair that overlaps: a second is needed only for contours of both
+    // slices left whole.
+    if (crossing && std::none_of(whole.begin(), whole.end(), [&](const auto& c) {
+          return sliceOf(c) != sliceOf(whole.front());
+        }))
+      break;
     bool changed = true;
     while (changed && !whole.empty()) {
       changed = false;
       for (std::size_t w = 0; w < whole.size() && !changed; ++w) {
         for (std::vector<PointId>& loop : open)
-          if (faces(whole[w], loop)) {
+          if (overlap(cloud_, whole[w], loop)) {
             keyhole(loop, whole[w], true);
             whole.erase(whole.begin() + static_cast<long>(w));
             changed = true;
@@ -2772,7 +2778,7 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
           }
         if (changed) break;
         for (std::size_t u = 0; u < whole.size(); ++u)
-          if (sliceOf(whole[u]) != sliceOf(whole[w]) && faces(whole[w], whole[u])) {
+          if (sliceOf(whole[u]) != sliceOf(whole[w]) && wholeFaces(whole[w], whole[u])) {
             std::vector<PointId> loop = whole[u];
             keyhole(loop, whole[w], true);
             open.push_back(std::move(loop));
