@@ -243,11 +243,51 @@ bool edgesCrossProperly(const PointCloud& cloud, std::span<const PointId> a,
   return false;
 }
 
+/// Whether an edge of @p a runs through the inside of @p b somewhere: each edge (whose box meets
+/// @p b's) is cut where it meets @p b's boundary, and the middle of each piece is tested strictly
+/// inside @p b. That holds at two edges crossing, and where @p a's boundary enters @p b's
+/// between points the two share or that lie on the other's edges: abdomen-ct label 15 with
+/// --tolerance 1.5 had a 4-point trapezoid under a 4-point diamond, two corners shared and a
+/// third on the trapezoid's edge, no corner of either inside the other and no edges crossing,
+/// and the two were capped as flat slivers apart (two components).
+bool boundaryEntersInterior(const PointCloud& cloud, std::span<const PointId> a,
+                            std::span<const PointId> b) {
+  if (a.size() < 3 || b.size() < 3) return false;
+  Eigen::AlignedBox2d box;
+  for (PointId v : b) box.extend(cloud[v].grid);
+  std::vector<double> cuts;
+  for (std::size_t i = 0, j = a.size() - 1; i < a.size(); j = i++) {
+    const Vec2 &p = cloud[a[j]].grid, &q = cloud[a[i]].grid;
+    if (!box.intersects(Eigen::AlignedBox2d(p.cwiseMin(q), p.cwiseMax(q)))) continue;
+    const Vec2 d = q - p;
+    cuts.assign({0.0, 1.0});
+    for (std::size_t m = 0, n = b.size() - 1; m < b.size(); n = m++) {
+      const Vec2 &c = cloud[b[n]].grid, &e = cloud[b[m]].grid;
+      const double o1 = orient(p, q, c), o2 = orient(p, q, e);
+      if (o1 == 0 || o2 == 0) {  // an end of b's edge on the line of pq (collinear: both)
+        for (const Vec2* x : {&c, &e})
+          if (orient(p, q, *x) == 0) cuts.push_back((*x - p).dot(d) / d.squaredNorm());
+      } else if ((o1 < 0) != (o2 < 0)) {  // b's edge crosses the line of pq, at p + t d
+        const Vec2 f = e - c, g = c - p;
+        cuts.push_back((g.x() * f.y() - g.y() * f.x()) / (d.x() * f.y() - d.y() * f.x()));
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t c = 1; c < cuts.size(); ++c) {
+      const double t0 = std::max(cuts[c - 1], 0.0), t1 = std::min(cuts[c], 1.0);
+      if (!(t1 > t0)) continue;
+      if (strictlyInsideGrid(cloud, p + d * ((t0 + t1) / 2), b)) return true;
+    }
+  }
+  return false;
+}
+
 /// Whether the regions of two contours of adjacent slices overlap in projection, touching at
 /// boundary points not counted (a contour meeting another at one corner faces nothing): a
-/// vertex of one strictly inside the other, two edges crossing (edgesCrossProperly), or, for
-/// contours whose vertices all lie on each other's boundary (the same polygon on both slices),
-/// an inner point of one inside the other.
+/// vertex of one strictly inside the other, an inner point of one inside the other (the same
+/// polygon on both slices), or an edge of one running through the other's inside
+/// (boundaryEntersInterior: two edges crossing, or a boundary entering the other's between
+/// points the two share).
 bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
                       std::span<const PointId> b) {
   for (PointId v : a)
@@ -256,7 +296,7 @@ bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
     if (strictlyInsideGrid(cloud, cloud[v].grid, a)) return true;
   if (const auto p = interiorPoint(cloud, a); p && strictlyInsideGrid(cloud, *p, b)) return true;
   if (const auto p = interiorPoint(cloud, b); p && strictlyInsideGrid(cloud, *p, a)) return true;
-  return edgesCrossProperly(cloud, a, b);
+  return boundaryEntersInterior(cloud, a, b) || boundaryEntersInterior(cloud, b, a);
 }
 
 /// Added to the length of a saddle's bridge between two points of one contour (fillHole): far
@@ -2734,24 +2774,25 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
     whole = std::move(rest);
   }
   // Paired where a vertex of one lies inside the other; then two whole contours of the two
-  // slices whose edges cross each other and nothing else (edgesCrossProperly: two bars
-  // crossing, once simplified), a ring. Before, both were capped on either side, flat slivers:
-  // abdomen-ct at half its spacing (--tolerance 1.5) had a piece with no triangle left. Any
-  // crossing counted in the first pass, with the keyholes it makes between a contour and a hole,
-  // left abdomen-ct label 6 there with 3 crossing pairs after every strategy; as rings only, it
-  // is valid and 4.56 mm from marching cubes (7.74 before).
+  // slices whose regions overlap each other (interiorsOverlap: two bars crossing, once
+  // simplified) and nothing else, a ring. Before, both were capped on either side, flat
+  // slivers: abdomen-ct at half its spacing (--tolerance 1.5) had a piece with no triangle left.
+  // Any crossing counted in the first pass, with the keyholes it makes between a contour and a
+  // hole, left abdomen-ct label 6 there with 3 crossing pairs after every strategy; as rings
+  // only, it is valid and 4.52 mm from marching cubes (7.74 before).
   for (const bool crossing : {false, true}) {
-    // In the second pass also two whole contours of the two slices that cross each other and
-    // nothing else (no hole's loop, no other whole contour); a hole is joined by overlap only.
+    // In the second pass also two whole contours of the two slices that overlap each other and
+    // nothing else (no hole's loop crossing either, no other whole contour of the other slice);
+    // a hole is joined by overlap only.
     const auto crossesOnly = [&](const std::vector<PointId>& a, const std::vector<PointId>& b) {
-      if (!edgesCrossProperly(cloud_, a, b)) return false;
+      if (!interiorsOverlap(cloud_, a, b)) return false;
       for (const std::vector<PointId>& loop : open)
         if (edgesCrossProperly(cloud_, a, loop) || edgesCrossProperly(cloud_, b, loop))
           return false;
       for (const std::vector<PointId>& c : whole) {
         if (&c == &a || &c == &b) continue;
-        if ((sliceOf(c) != sliceOf(a) && edgesCrossProperly(cloud_, a, c)) ||
-            (sliceOf(c) != sliceOf(b) && edgesCrossProperly(cloud_, b, c)))
+        if ((sliceOf(c) != sliceOf(a) && interiorsOverlap(cloud_, a, c)) ||
+            (sliceOf(c) != sliceOf(b) && interiorsOverlap(cloud_, b, c)))
           return false;
       }
       return true;

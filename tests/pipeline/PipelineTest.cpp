@@ -481,6 +481,38 @@ TEST(Pipeline, ContoursThatCrossWithNoCornerInsideTheOtherAreSewn) {
   EXPECT_EQ(m.emptyMeshReason(0.25), "");
 }
 
+TEST(Pipeline, ContoursThatShareCornersAndOverlapAreSewn) {
+  // Abdomen-ct label 15 with --tolerance 1.5, in grid units: a 4-point trapezoid on one slice
+  // and a 4-point diamond on the next, two corners shared and a third of the diamond on the
+  // trapezoid's edge. Their regions overlap (half the diamond), yet no corner of either lies
+  // strictly inside the other and no two edges cross: both were capped on either side as flat
+  // slivers, and the piece's mesh had a component apart there.
+  LabelGrid labels;
+  labels.size = {4, 4, 4};
+  labels.voxels.assign(labels.count(), 0);
+  labels.at(1, 1, 1) = 1;
+  ContourOptions all;
+  all.minPieceVoxels = 1;
+  FragmentContours f;
+  f.frame = extractContours(*toItkImage(labels), all).at(0).frame;
+  const auto contour = [&](int slice, std::vector<Vec2> grid) {
+    Contour c;
+    c.slice = slice;
+    for (const Vec2& g : grid) c.points.push_back(f.frame.toPhysical(g.x(), g.y(), slice));
+    c.grid = std::move(grid);
+    return c;
+  };
+  f.contours = {contour(1, {{11, 64.5}, {10.5, 64}, {10.5, 63}, {11, 62.5}}),
+                contour(2, {{11, 64.5}, {10.5, 64}, {11, 63.5}, {11.5, 64}})};
+  f.voxels = 2;
+  FragmentMesher m(std::move(f));
+  m.update(PipelineOptions{});
+  EXPECT_EQ(m.sewing().counts.flatContours, 0u);
+  EXPECT_TRUE(m.report().valid());
+  EXPECT_EQ(m.report().components, 1u);
+  EXPECT_EQ(m.report().vertices, 8u);
+}
+
 TEST(Pipeline, APieceTheSewingLeavesEmptyIsNamedNotMeasuredNorExported) {
   // Two squares on neighbouring slices whose regions do not overlap (not one piece of a label
   // map, whose pieces join slices through faces; given to the mesher as one piece): each contour

@@ -216,9 +216,12 @@ TEST(RealData, AbdomenFromHuPiecesAreClosedAndManifold) {
     // Each re-fill with seeds adds a handle per seed piece (the fan and they were apart): the
     // Euler characteristics of labels 1, 2, 4 and 5 went from -66, -22, -20, -40 (2026-12-20)
     // to -70, -26, -22, -42 (the CGAL meshcheck agrees), and a change here is a change of
-    // topology. A re-fill that took a handle away from label 1 once made it -64.
+    // topology. A re-fill that took a handle away from label 1 once made it -64. Label 4 went
+    // from -22 to -24 when two contours of slices 78 and 79 whose regions overlap along a thin
+    // diagonal strip, with no corner of either inside the other, were first taken to face each
+    // other (2026-12-21): the strip is sewn between them, no longer capped flat on one slice.
     if (m.contours().piece == 0) {
-      const std::map<int, long> euler{{1, -70}, {2, -26}, {4, -22}, {5, -42}};
+      const std::map<int, long> euler{{1, -70}, {2, -26}, {4, -24}, {5, -42}};
       if (auto it = euler.find(m.contours().label); it != euler.end()) {
         EXPECT_EQ(eulerCharacteristic(m.sewing().soup.triangles), it->second);
         ++pinned;
