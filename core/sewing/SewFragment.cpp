@@ -246,37 +246,51 @@ bool edgesCrossProperly(const PointCloud& cloud, std::span<const PointId> a,
 /// Whether an edge of @p a runs through the inside of @p b somewhere: each edge (whose box meets
 /// @p b's) is cut where it meets @p b's boundary, and the middle of each piece is tested strictly
 /// inside @p b. That holds at two edges crossing, and where @p a's boundary enters @p b's
-/// between points the two share or that lie on the other's edges: abdomen-ct label 15 with
-/// --tolerance 1.5 had a 4-point trapezoid under a 4-point diamond, two corners shared and a
-/// third on the trapezoid's edge, no corner of either inside the other and no edges crossing,
-/// and the two were capped as flat slivers apart (two components).
+/// between points the two share or that lie on the other's edges (abdomen-ct label 15 with
+/// --tolerance 1.5 has a 4-point trapezoid under a 4-point diamond, two corners shared and a
+/// third on the trapezoid's edge, no corner of either inside the other and no edges crossing;
+/// as a piece of their own the two were capped as flat slivers, with no triangle between).
 bool boundaryEntersInterior(const PointCloud& cloud, std::span<const PointId> a,
                             std::span<const PointId> b) {
   if (a.size() < 3 || b.size() < 3) return false;
   Eigen::AlignedBox2d box;
   for (PointId v : b) box.extend(cloud[v].grid);
-  std::vector<double> cuts;
+  // A cut: where along pq (t), and the point itself when it is a corner (p, q, or one of b's on
+  // pq's line). A piece between two corners may run along b's edge: its midpoint is taken as
+  // the corners' mean, exact on half-integer coordinates, so the boundary test sees it on the
+  // edge. A piece with a crossing at an end is never along b's boundary, and p + t d will do.
+  struct Cut {
+    double t;
+    std::optional<Vec2> corner;
+  };
+  std::vector<Cut> cuts;
   for (std::size_t i = 0, j = a.size() - 1; i < a.size(); j = i++) {
     const Vec2 &p = cloud[a[j]].grid, &q = cloud[a[i]].grid;
-    if (!box.intersects(Eigen::AlignedBox2d(p.cwiseMin(q), p.cwiseMax(q)))) continue;
     const Vec2 d = q - p;
-    cuts.assign({0.0, 1.0});
+    if (d.isZero() || !box.intersects(Eigen::AlignedBox2d(p.cwiseMin(q), p.cwiseMax(q)))) continue;
+    cuts.clear();
+    cuts.push_back({0.0, p});
+    cuts.push_back({1.0, q});
     for (std::size_t m = 0, n = b.size() - 1; m < b.size(); n = m++) {
       const Vec2 &c = cloud[b[n]].grid, &e = cloud[b[m]].grid;
       const double o1 = orient(p, q, c), o2 = orient(p, q, e);
       if (o1 == 0 || o2 == 0) {  // an end of b's edge on the line of pq (collinear: both)
         for (const Vec2* x : {&c, &e})
-          if (orient(p, q, *x) == 0) cuts.push_back((*x - p).dot(d) / d.squaredNorm());
+          if (orient(p, q, *x) == 0) cuts.push_back({(*x - p).dot(d) / d.squaredNorm(), *x});
       } else if ((o1 < 0) != (o2 < 0)) {  // b's edge crosses the line of pq, at p + t d
         const Vec2 f = e - c, g = c - p;
-        cuts.push_back((g.x() * f.y() - g.y() * f.x()) / (d.x() * f.y() - d.y() * f.x()));
+        cuts.push_back(
+            {(g.x() * f.y() - g.y() * f.x()) / (d.x() * f.y() - d.y() * f.x()), std::nullopt});
       }
     }
-    std::sort(cuts.begin(), cuts.end());
+    std::sort(cuts.begin(), cuts.end(), [](const Cut& x, const Cut& y) { return x.t < y.t; });
     for (std::size_t c = 1; c < cuts.size(); ++c) {
-      const double t0 = std::max(cuts[c - 1], 0.0), t1 = std::min(cuts[c], 1.0);
-      if (!(t1 > t0)) continue;
-      if (strictlyInsideGrid(cloud, p + d * ((t0 + t1) / 2), b)) return true;
+      const Cut &from = cuts[c - 1], &to = cuts[c];
+      // Pieces off pq (a crossing of its line beyond an end) have no length on it.
+      if (!(to.t > from.t) || to.t <= 0.0 || from.t >= 1.0) continue;
+      const Vec2 mid = from.corner && to.corner ? Vec2((*from.corner + *to.corner) / 2)
+                                                : Vec2(p + d * ((from.t + to.t) / 2));
+      if (strictlyInsideGrid(cloud, mid, b)) return true;
     }
   }
   return false;
@@ -290,6 +304,10 @@ bool boundaryEntersInterior(const PointCloud& cloud, std::span<const PointId> a,
 /// points the two share).
 bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
                       std::span<const PointId> b) {
+  Eigen::AlignedBox2d boxA, boxB;
+  for (PointId v : a) boxA.extend(cloud[v].grid);
+  for (PointId v : b) boxB.extend(cloud[v].grid);
+  if (!boxA.intersects(boxB)) return false;
   for (PointId v : a)
     if (strictlyInsideGrid(cloud, cloud[v].grid, b)) return true;
   for (PointId v : b)

@@ -481,12 +481,8 @@ TEST(Pipeline, ContoursThatCrossWithNoCornerInsideTheOtherAreSewn) {
   EXPECT_EQ(m.emptyMeshReason(0.25), "");
 }
 
-TEST(Pipeline, ContoursThatShareCornersAndOverlapAreSewn) {
-  // Abdomen-ct label 15 with --tolerance 1.5, in grid units: a 4-point trapezoid on one slice
-  // and a 4-point diamond on the next, two corners shared and a third of the diamond on the
-  // trapezoid's edge. Their regions overlap (half the diamond), yet no corner of either lies
-  // strictly inside the other and no two edges cross: both were capped on either side as flat
-  // slivers, and the piece's mesh had a component apart there.
+/// A piece of two contours (grid coordinates, counter-clockwise) on slices 1 and 2, meshed.
+FragmentMesher meshTwoContours(std::vector<Vec2> lower, std::vector<Vec2> upper) {
   LabelGrid labels;
   labels.size = {4, 4, 4};
   labels.voxels.assign(labels.count(), 0);
@@ -502,15 +498,37 @@ TEST(Pipeline, ContoursThatShareCornersAndOverlapAreSewn) {
     c.grid = std::move(grid);
     return c;
   };
-  f.contours = {contour(1, {{11, 64.5}, {10.5, 64}, {10.5, 63}, {11, 62.5}}),
-                contour(2, {{11, 64.5}, {10.5, 64}, {11, 63.5}, {11.5, 64}})};
+  f.contours = {contour(1, std::move(lower)), contour(2, std::move(upper))};
   f.voxels = 2;
   FragmentMesher m(std::move(f));
   m.update(PipelineOptions{});
+  return m;
+}
+
+TEST(Pipeline, ContoursThatShareCornersAndOverlapAreSewn) {
+  // From abdomen-ct label 15 with --tolerance 1.5, in grid units: a 4-point trapezoid on one
+  // slice and a 4-point diamond on the next, two corners shared and a third of the diamond on
+  // the trapezoid's edge. Their regions overlap (half the diamond), yet no corner of either lies
+  // strictly inside the other and no two edges cross: both were capped on either side as flat
+  // slivers.
+  const FragmentMesher m = meshTwoContours({{11, 64.5}, {10.5, 64}, {10.5, 63}, {11, 62.5}},
+                                           {{11, 64.5}, {10.5, 64}, {11, 63.5}, {11.5, 64}});
   EXPECT_EQ(m.sewing().counts.flatContours, 0u);
   EXPECT_TRUE(m.report().valid());
   EXPECT_EQ(m.report().components, 1u);
   EXPECT_EQ(m.report().vertices, 8u);
+}
+
+TEST(Pipeline, ContoursThatOnlyTouchAlongAnEdgeDoNotFaceEachOther) {
+  // Two triangles on either side of the line y = x + 53.5, sharing only the segment
+  // (0.5, 54)-(1, 54.5), which lies inside an edge of the first (a contour simplified apart
+  // from its neighbour keeps different points of one line). Cut at 1/5 and 2/5 of that edge,
+  // the piece between computed as p + t d lands a rounding error inside the second triangle;
+  // taken as the mean of its two corners it lies on the edge.
+  const FragmentMesher m =
+      meshTwoContours({{0, 53.5}, {2.5, 56}, {0.5, 55}}, {{1, 51.5}, {1, 54.5}, {0.5, 54}});
+  EXPECT_EQ(m.sewing().counts.flatContours, 2u) << "each faces nothing";
+  EXPECT_EQ(m.report().triangles, 0u);
 }
 
 TEST(Pipeline, APieceTheSewingLeavesEmptyIsNamedNotMeasuredNorExported) {
