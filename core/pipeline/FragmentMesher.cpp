@@ -187,7 +187,7 @@ std::string FragmentMesher::emptyMeshReason(double toleranceMm) const {
   std::ostringstream why;
   why << "its sewing left no triangle: ";
   const std::size_t contours = contours_.contours.size();
-  if (contours > 0 && sewing_.counts.flatContours >= contours)
+  if (sewing_.counts.flatContours >= contours)
     // Every contour was capped on both sides and left out (SewingCounts::flatContours).
     why << "each of its " << contours << " contours (slices " << first << "-" << last << ", "
         << contours_.voxels

@@ -213,6 +213,13 @@ std::optional<Vec2> interiorPoint(const PointCloud& cloud, std::span<const Point
   return gridCentroid(cloud, ears->front());
 }
 
+/// The box of @p loop's grid coordinates.
+Eigen::AlignedBox2d gridBox(const PointCloud& cloud, std::span<const PointId> loop) {
+  Eigen::AlignedBox2d box;
+  for (PointId v : loop) box.extend(cloud[v].grid);
+  return box;
+}
+
 /// Whether an edge of @p a and an edge of @p b cross at a point inside both (neither passing
 /// through an end of the other). The regions of two simple polygons overlap round such a point
 /// even when no corner of either lies inside the other: two bars crossing, which simplified
@@ -220,11 +227,6 @@ std::optional<Vec2> interiorPoint(const PointCloud& cloud, std::span<const Point
 /// meet the other contour's box are paired.
 bool edgesCrossProperly(const PointCloud& cloud, std::span<const PointId> a,
                         std::span<const PointId> b) {
-  const auto boxOf = [&](std::span<const PointId> loop) {
-    Eigen::AlignedBox2d box;
-    for (PointId v : loop) box.extend(cloud[v].grid);
-    return box;
-  };
   const auto edgesNear = [&](std::span<const PointId> loop, const Eigen::AlignedBox2d& box) {
     std::vector<std::pair<Vec2, Vec2>> edges;
     for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
@@ -234,7 +236,7 @@ bool edgesCrossProperly(const PointCloud& cloud, std::span<const PointId> a,
     }
     return edges;
   };
-  const auto ofA = edgesNear(a, boxOf(b)), ofB = edgesNear(b, boxOf(a));
+  const auto ofA = edgesNear(a, gridBox(cloud, b)), ofB = edgesNear(b, gridBox(cloud, a));
   const auto opposite = [](double x, double y) { return (x < 0 && y > 0) || (x > 0 && y < 0); };
   for (const auto& [p, q] : ofA)
     for (const auto& [c, d] : ofB)
@@ -253,8 +255,7 @@ bool edgesCrossProperly(const PointCloud& cloud, std::span<const PointId> a,
 bool boundaryEntersInterior(const PointCloud& cloud, std::span<const PointId> a,
                             std::span<const PointId> b) {
   if (a.size() < 3 || b.size() < 3) return false;
-  Eigen::AlignedBox2d box;
-  for (PointId v : b) box.extend(cloud[v].grid);
+  const Eigen::AlignedBox2d box = gridBox(cloud, b);
   // A cut: where along pq (t), and the point itself when it is a corner (p, q, or one of b's on
   // pq's line). A piece between two corners may run along b's edge: its midpoint is taken as
   // the corners' mean, exact on half-integer coordinates, so the boundary test sees it on the
@@ -304,10 +305,7 @@ bool boundaryEntersInterior(const PointCloud& cloud, std::span<const PointId> a,
 /// points the two share).
 bool interiorsOverlap(const PointCloud& cloud, std::span<const PointId> a,
                       std::span<const PointId> b) {
-  Eigen::AlignedBox2d boxA, boxB;
-  for (PointId v : a) boxA.extend(cloud[v].grid);
-  for (PointId v : b) boxB.extend(cloud[v].grid);
-  if (!boxA.intersects(boxB)) return false;
+  if (!gridBox(cloud, a).intersects(gridBox(cloud, b))) return false;
   for (PointId v : a)
     if (strictlyInsideGrid(cloud, cloud[v].grid, b)) return true;
   for (PointId v : b)
@@ -1290,8 +1288,7 @@ std::vector<PointId> Sewer::contourIds(std::uint32_t c) const {
 
 std::optional<std::uint32_t> Sewer::facedContour(std::span<const PointId> contour, int slice,
                                                  std::optional<std::uint32_t> except) const {
-  Eigen::AlignedBox2d box;
-  for (PointId v : contour) box.extend(cloud_[v].grid);
+  const Eigen::AlignedBox2d box = gridBox(cloud_, contour);
   if (auto it = contoursBySlice_.find(slice); it != contoursBySlice_.end())
     for (std::uint32_t c : it->second) {
       if (c == except) continue;
@@ -2798,11 +2795,11 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
   // Any crossing counted in the first pass, with the keyholes it makes between a contour and a
   // hole, left abdomen-ct label 6 there with 3 crossing pairs after every strategy; as rings
   // only, it is valid and 4.52 mm from marching cubes (7.74 before).
-  for (const bool crossing : {false, true}) {
+  for (const bool rings : {false, true}) {
     // In the second pass also two whole contours of the two slices that overlap each other and
     // nothing else (no hole's loop crossing either, no other whole contour of the other slice);
     // a hole is joined by overlap only.
-    const auto crossesOnly = [&](const std::vector<PointId>& a, const std::vector<PointId>& b) {
+    const auto overlapsOnly = [&](const std::vector<PointId>& a, const std::vector<PointId>& b) {
       if (!interiorsOverlap(cloud_, a, b)) return false;
       for (const std::vector<PointId>& loop : open)
         if (edgesCrossProperly(cloud_, a, loop) || edgesCrossProperly(cloud_, b, loop))
@@ -2816,13 +2813,12 @@ void Sewer::joinWholeContours(int k, std::vector<std::vector<PointId>>& open,
       return true;
     };
     const auto wholeFaces = [&](const std::vector<PointId>& a, const std::vector<PointId>& b) {
-      return overlap(cloud_, a, b) || (crossing && crossesOnly(a, b));
+      return overlap(cloud_, a, b) || (rings && overlapsOnly(a, b));
     };
     // The first pass left no pair that overlaps: a second is needed only for contours of both
     // slices left whole.
-    if (crossing && std::none_of(whole.begin(), whole.end(), [&](const auto& c) {
-          return sliceOf(c) != sliceOf(whole.front());
-        }))
+    if (rings && std::none_of(whole.begin(), whole.end(),
+                              [&](const auto& c) { return sliceOf(c) != sliceOf(whole.front()); }))
       break;
     bool changed = true;
     while (changed && !whole.empty()) {
